@@ -1,0 +1,1 @@
+# comparisons/: the shadeproof command line and harness

@@ -1,0 +1,1 @@
+# fast/: the optimised SIMD rasterizer

@@ -1,0 +1,1 @@
+# reference/formulas: see reference/CMakeLists.txt

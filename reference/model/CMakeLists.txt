@@ -1,0 +1,1 @@
+# reference/model: see reference/CMakeLists.txt

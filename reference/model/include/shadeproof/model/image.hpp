@@ -1,0 +1,51 @@
+// The image every backend produces: planar float32 RGB plus coverage, primitive id and depth.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace shadeproof::model {
+
+// Pixel (x, y) is at index y·width + x, y = 0 the top row.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<float> r, g, b;        // linear RGB, unclamped
+  std::vector<float> coverage;       // 1 where a primitive covers the pixel centre, else 0
+  std::vector<std::uint32_t> id;     // primitive id + 1 (scene.hpp), 0 = background
+  std::vector<float> depth;          // view-space depth along the view direction; +inf = none
+  std::map<std::string, std::string> metadata;  // written as EXR string attributes
+
+  Image() = default;
+  Image(int w, int h) { resize(w, h); }
+
+  void resize(int w, int h) {
+    width = w;
+    height = h;
+    const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    r.assign(n, 0.0f);
+    g.assign(n, 0.0f);
+    b.assign(n, 0.0f);
+    coverage.assign(n, 0.0f);
+    id.assign(n, 0u);
+    depth.assign(n, std::numeric_limits<float>::infinity());
+  }
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(x);
+  }
+  std::size_t pixel_count() const { return r.size(); }
+};
+
+// OpenEXR I/O (exr.cpp). Channels: R, G, B, A (coverage), Z (depth) as FLOAT, id as UINT.
+// write_exr writes to a temporary file beside `path` and renames it, so a failed write
+// leaves nothing behind. Both throw IoError (errors.hpp) naming the file and the problem.
+void write_exr(const std::string& path, const Image& image);
+// Reads any float/half EXR: R, G, B required (Y alone is taken as grey); A, Z and id when
+// present (a missing A means every pixel covered, a missing id means 0 everywhere).
+Image read_exr(const std::string& path);
+
+}  // namespace shadeproof::model

@@ -1,0 +1,29 @@
+// Loading and validating scene.json (docs/scene-format.md, schema/scene.schema.json).
+#pragma once
+
+#include "shadeproof/model/scene.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace shadeproof::model {
+
+struct LoadOptions {
+  // Refuse scenes with more pixels than this (width·height).
+  std::uint64_t max_pixels = 16ull * 1024 * 1024;
+};
+
+struct LoadStats {
+  std::uint64_t zero_area_triangles = 0;  // skipped at load (degenerate in object space)
+};
+
+// Loads, tessellates and validates everything (OBJ files included) before returning; throws
+// InputError naming the file, the JSON pointer or OBJ line, and the problem. Nothing is
+// rendered or written for a refused scene.
+Scene load_scene(const std::string& path, const LoadOptions& options = {},
+                 LoadStats* stats = nullptr);
+Scene parse_scene(const std::string& json_text, const std::string& path_for_messages,
+                  const std::string& base_dir, const LoadOptions& options = {},
+                  LoadStats* stats = nullptr);
+
+}  // namespace shadeproof::model

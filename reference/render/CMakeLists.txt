@@ -1,0 +1,1 @@
+# reference/render: see reference/CMakeLists.txt
