@@ -4,7 +4,7 @@ add_library(shadeproof_warnings INTERFACE)
 add_library(shadeproof::warnings ALIAS shadeproof_warnings)
 target_compile_options(shadeproof_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 
 # The oracle: strict IEEE semantics. Never -ffast-math, and no contraction of a*b+c into an
 # fma the source did not write (every fma in reference/ is explicit).

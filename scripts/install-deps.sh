@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libboost-dev libmpfr-dev libgmp-dev libopenexr-dev libhwy-dev
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpng-dev
   python3 python3-jsonschema python3-matplotlib python3-numpy
   povray libosmesa6-dev openimageio-tools
 )

@@ -1,0 +1,47 @@
+// The fast path: a float32 SIMD rasterizer (Google Highway, dispatched at run time) for the
+// scenes a rasterizer can express. It reads only the scene model; it shares no formula code
+// with reference/ (the oracle must not share code with what it checks).
+#pragma once
+
+#include "shadeproof/model/image.hpp"
+#include "shadeproof/model/scene.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shadeproof::fast {
+
+enum class Mode { accurate, fast };
+// automatic: the best target this CPU supports; scalar: Highway's portable fallback.
+enum class Target { automatic, avx3, avx2, sse4, scalar };
+
+struct Options {
+  Mode mode = Mode::accurate;
+  Target target = Target::automatic;
+  int threads = 0;  // 0: all hardware threads
+};
+
+struct Log {
+  std::string target;  // the Highway target that ran, e.g. "AVX3"
+  std::uint64_t triangles = 0;
+  std::uint64_t zero_area_triangles = 0;
+  std::uint64_t culled_triangles = 0;
+  std::uint64_t clipped_triangles = 0;
+  std::uint64_t dropped_triangles = 0;
+  std::uint64_t covered_pixels = 0;
+  std::uint64_t nonfinite_pixels = 0;
+  double seconds = 0.0;
+  std::vector<std::string> kernels;  // the specialised shading kernels used
+  std::vector<std::string> notes;
+};
+
+// Throws model::NotExpressible naming what the scene lacks (analytic spheres, `trace`), or
+// when the requested target is not supported by this CPU.
+model::Image render(const model::Scene& scene, const Options& options, Log* log = nullptr);
+
+// The targets this build can run on this CPU, best first (always ends with scalar).
+std::vector<Target> supported_targets();
+const char* target_name(Target target);
+
+}  // namespace shadeproof::fast
