@@ -1,1 +1,10 @@
-# reference/model: see reference/CMakeLists.txt
+# reference/model: the scene model shared by every backend — data (scene.hpp, image.hpp),
+# the scene.json loader with its OBJ reader and primitive generators, and image I/O.
+file(GLOB shadeproof_model_sources CONFIGURE_DEPENDS src/*.cpp)
+add_library(shadeproof_model STATIC ${shadeproof_model_sources})
+add_library(shadeproof::model ALIAS shadeproof_model)
+target_include_directories(shadeproof_model PUBLIC include)
+target_link_libraries(shadeproof_model
+  PUBLIC Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG
+  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
+          shadeproof::warnings shadeproof::opt_reference)
