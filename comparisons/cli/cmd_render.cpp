@@ -1,0 +1,274 @@
+// `shadeproof render`: one scene, one backend, one EXR.
+#include "command.hpp"
+
+#include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/image.hpp"
+#include "shadeproof/model/scene_io.hpp"
+#if SHADEPROOF_HAVE_REFERENCE
+#include "shadeproof/render/reference_renderer.hpp"
+#endif
+#if SHADEPROOF_HAVE_FAST
+#include "shadeproof/fast/fast_renderer.hpp"
+#endif
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+
+namespace shadeproof::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scene_path;
+  std::string output;
+  std::string backend = "reference";
+  int precision = 113;
+  std::string visibility = "auto";
+  std::string inputs = "exact";
+  bool certify = false;
+  int certify_samples = 1024;
+  int threads = 0;
+  std::string mode = "accurate";
+  std::string target = "auto";
+  std::uint64_t max_pixels = model::LoadOptions{}.max_pixels;
+  bool quiet = false;
+};
+
+// Progress on stderr, only when it is a terminal (a log file gets the summary alone).
+class Progress {
+ public:
+  Progress(std::string label, bool enabled) : label_(std::move(label)), enabled_(enabled) {}
+  void operator()(double fraction) {
+    if (!enabled_) return;
+    const int percent = static_cast<int>(fraction * 100.0);
+    if (percent == last_) return;
+    last_ = percent;
+    std::fprintf(stderr, "\r%s: %3d%%", label_.c_str(), percent);
+    std::fflush(stderr);
+  }
+  ~Progress() {
+    if (enabled_ && last_ >= 0) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  std::string label_;
+  bool enabled_;
+  int last_ = -1;
+};
+
+#if SHADEPROOF_HAVE_REFERENCE || SHADEPROOF_HAVE_FAST
+std::string counts_line(std::uint64_t triangles, std::uint64_t zero_area, std::uint64_t culled,
+                        std::uint64_t clipped, std::uint64_t dropped, std::uint64_t covered,
+                        std::uint64_t nonfinite) {
+  std::ostringstream out;
+  out << triangles << " triangles (" << zero_area << " zero-area skipped, " << culled
+      << " culled, " << clipped << " clipped at the near plane, " << dropped << " dropped), "
+      << covered << " pixels covered";
+  if (nonfinite > 0) out << ", " << nonfinite << " pixels NaN/Inf";
+  return out.str();
+}
+
+#endif
+
+#if SHADEPROOF_HAVE_REFERENCE
+model::Image render_reference(const model::Scene& scene, const RenderArgs& args,
+                              std::ostream& log_out, int& exit_code) {
+  reference::RenderOptions options;
+  options.precision_bits = args.precision;
+  options.visibility = args.visibility == "raster"    ? reference::VisibilityRequest::raster
+                       : args.visibility == "raycast" ? reference::VisibilityRequest::raycast
+                                                      : reference::VisibilityRequest::automatic;
+  options.inputs_float32 = args.inputs == "float32";
+  options.certify = args.certify;
+  options.certify_samples = args.certify_samples;
+  options.threads = args.threads;
+  Progress progress(scene.name, !args.quiet && isatty(STDERR_FILENO));
+  options.progress = [&](double f) { progress(f); };
+
+  reference::RenderLog log;
+  model::Image image = reference::render(scene, options, &log);
+  const char* visibility = log.visibility == model::Visibility::raster ? "raster" : "raycast";
+  log_out << "reference: " << log.scalar << " (" << log.precision_bits << " bits), "
+          << visibility << ", inputs " << args.inputs << ", "
+          << counts_line(log.triangles, log.zero_area_triangles, log.culled_triangles,
+                         log.clipped_triangles, log.dropped_triangles, log.covered_pixels,
+                         log.nonfinite_pixels)
+          << ", " << log.seconds << " s\n";
+  for (const auto& note : log.notes) log_out << "  note: " << note << '\n';
+
+  image.metadata["shadeproof:backend"] = "reference";
+  image.metadata["shadeproof:precision"] = std::to_string(log.precision_bits);
+  image.metadata["shadeproof:scalar"] = log.scalar;
+  image.metadata["shadeproof:visibility"] = visibility;
+  image.metadata["shadeproof:inputs"] = args.inputs;
+  image.metadata["shadeproof:seconds"] = std::to_string(log.seconds);
+  if (args.certify) {
+    log_out << "  certify: " << log.certified_pixels << " pixels re-evaluated at "
+            << 2 * log.precision_bits << " bits, fewest agreeing bits "
+            << log.certify_min_agreeing_bits << ", " << log.certify_mismatches
+            << " float32 values differ\n";
+    image.metadata["shadeproof:certified_pixels"] = std::to_string(log.certified_pixels);
+    image.metadata["shadeproof:certify_min_agreeing_bits"] =
+        std::to_string(log.certify_min_agreeing_bits);
+    image.metadata["shadeproof:certify_mismatches"] = std::to_string(log.certify_mismatches);
+    if (log.certify_mismatches > 0) {
+      std::cerr << "error: certification failed: " << log.certify_mismatches
+                << " float32 values change at twice the precision; render at more bits\n";
+      exit_code = model::kExitFail;
+    }
+  }
+  return image;
+}
+#endif
+
+#if SHADEPROOF_HAVE_FAST
+model::Image render_fast(const model::Scene& scene, const RenderArgs& args,
+                         std::ostream& log_out) {
+  fast::Options options;
+  options.mode = args.mode == "fast" ? fast::Mode::fast : fast::Mode::accurate;
+  static const std::map<std::string, fast::Target> targets = {
+      {"auto", fast::Target::automatic}, {"avx3", fast::Target::avx3},
+      {"avx2", fast::Target::avx2},      {"sse4", fast::Target::sse4},
+      {"scalar", fast::Target::scalar}};
+  options.target = targets.at(args.target);
+  options.threads = args.threads;
+  fast::Log log;
+  model::Image image = fast::render(scene, options, &log);
+  log_out << "fast: " << log.target << ", mode " << args.mode << ", "
+          << counts_line(log.triangles, log.zero_area_triangles, log.culled_triangles,
+                         log.clipped_triangles, log.dropped_triangles, log.covered_pixels,
+                         log.nonfinite_pixels)
+          << ", " << log.seconds << " s\n";
+  for (const auto& note : log.notes) log_out << "  note: " << note << '\n';
+  image.metadata["shadeproof:backend"] = "fast";
+  image.metadata["shadeproof:mode"] = args.mode;
+  image.metadata["shadeproof:target"] = log.target;
+  image.metadata["shadeproof:precision"] = "24";
+  image.metadata["shadeproof:visibility"] = "raster";
+  image.metadata["shadeproof:seconds"] = std::to_string(log.seconds);
+  return image;
+}
+#endif
+
+int run_render(const RenderArgs& args, CLI::App& command) {
+  const bool reference_only = command.count("--precision") + command.count("--visibility") +
+                                  command.count("--inputs") + command.count("--certify") +
+                                  command.count("--certify-samples") >
+                              0;
+  const bool fast_only = command.count("--mode") + command.count("--target") > 0;
+  if (args.backend == "fast" && reference_only) {
+    std::cerr << "error: --precision, --visibility, --inputs and --certify belong to the "
+                 "reference backend\n";
+    return model::kExitBadInput;
+  }
+  if (args.backend == "reference" && fast_only) {
+    std::cerr << "error: --mode and --target belong to the fast backend\n";
+    return model::kExitBadInput;
+  }
+
+  model::LoadOptions load_options;
+  load_options.max_pixels = args.max_pixels;
+  model::LoadStats stats;
+  const model::Scene scene = model::load_scene(args.scene_path, load_options, &stats);
+  if (stats.zero_area_triangles > 0 && !args.quiet) {
+    std::cerr << "load: " << stats.zero_area_triangles
+              << " zero-area triangles skipped in the scene's meshes\n";
+  }
+
+  std::ostream& log_out = std::cerr;
+  int exit_code = model::kExitOk;
+  model::Image image;
+  if (args.backend == "reference") {
+#if SHADEPROOF_HAVE_REFERENCE
+    image = render_reference(scene, args, log_out, exit_code);
+#else
+    std::cerr << "error: this build has no reference backend\n";
+    return model::kExitUnavailable;
+#endif
+  } else {
+#if SHADEPROOF_HAVE_FAST
+    image = render_fast(scene, args, log_out);
+#else
+    std::cerr << "error: this build has no fast backend\n";
+    return model::kExitUnavailable;
+#endif
+  }
+  if (exit_code != model::kExitOk) return exit_code;  // nothing written
+
+  image.metadata["shadeproof:scene"] = args.scene_path;
+  image.metadata["shadeproof:scene_name"] = scene.name;
+  model::write_exr(args.output, image);
+  if (!args.quiet) log_out << "wrote " << args.output << '\n';
+  return model::kExitOk;
+}
+
+Runner setup(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* command = app.add_subcommand(
+      "render",
+      "Render one scene with one backend into a float32 OpenEXR (R, G, B linear and "
+      "unclamped; A coverage; Z depth; id primitive id + 1).");
+  command->add_option("scene", args->scene_path, "Scene file (JSON, docs/scene-format.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output EXR file")->required();
+  command
+      ->add_option("--backend", args->backend,
+                   "reference: the high-precision oracle; fast: the SIMD rasterizer")
+      ->check(CLI::IsMember({"reference", "fast"}))
+      ->capture_default_str();
+  command
+      ->add_option("--precision", args->precision,
+                   "reference: significand bits (24 float, 53 double, 64 long double, "
+                   "113 float128, any other number ≥ 16: MPFR)")
+      ->check(CLI::Range(16, 100000))
+      ->capture_default_str();
+  command
+      ->add_option("--visibility", args->visibility,
+                   "reference: raster (fixed-point rasterization), raycast (exact ray "
+                   "intersection), auto (raycast when the scene needs ray tracing)")
+      ->check(CLI::IsMember({"auto", "raster", "raycast"}))
+      ->capture_default_str();
+  command
+      ->add_option("--inputs", args->inputs,
+                   "reference: exact, or float32 (round every scene number to float32 "
+                   "first: the error any float32 renderer pays for its inputs)")
+      ->check(CLI::IsMember({"exact", "float32"}))
+      ->capture_default_str();
+  command->add_flag("--certify", args->certify,
+                    "reference: re-evaluate a pixel sample at twice the precision; fail "
+                    "(exit 1, nothing written) if any float32 value would differ");
+  command->add_option("--certify-samples", args->certify_samples, "Pixels --certify checks")
+      ->check(CLI::Range(1, 1 << 30))
+      ->capture_default_str();
+  command
+      ->add_option("--mode", args->mode,
+                   "fast: accurate (stable formulations) or fast (approximations)")
+      ->check(CLI::IsMember({"accurate", "fast"}))
+      ->capture_default_str();
+  command
+      ->add_option("--target", args->target,
+                   "fast: SIMD target (auto = best this CPU supports)")
+      ->check(CLI::IsMember({"auto", "avx3", "avx2", "sse4", "scalar"}))
+      ->capture_default_str();
+  command->add_option("--threads", args->threads, "Worker threads, 0 = all cores")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  command
+      ->add_option("--max-pixels", args->max_pixels,
+                   "Refuse scenes with more pixels than this (width × height)")
+      ->capture_default_str();
+  command->add_flag("-q,--quiet", args->quiet, "Print only errors");
+  return [args, command] { return run_render(*args, *command); };
+}
+
+const bool registered = register_command("render", 10, setup);
+
+}  // namespace
+}  // namespace shadeproof::cli
