@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
   } catch (const model::NotExpressible& e) {
     std::cerr << "not expressible: " << e.what() << '\n';
     return model::kExitNotExpressible;
+  } catch (const model::BackendUnavailable& e) {
+    std::cerr << "unavailable: " << e.what() << '\n';
+    return model::kExitUnavailable;
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";
     return kExitInternal;

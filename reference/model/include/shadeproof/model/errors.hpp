@@ -46,4 +46,11 @@ class NotExpressible : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A backend that is not installed or cannot start (exit code 3): the result is
+// "unavailable", never a pass.
+class BackendUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace shadeproof::model
