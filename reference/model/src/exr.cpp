@@ -1,0 +1,201 @@
+// OpenEXR reading and writing of model::Image (image.hpp).
+//
+// Layout written: R, G, B (linear colour), A (coverage), Z (depth) as FLOAT and `id` as UINT,
+// one scanline image, ZIP compression (lossless: every float survives bit for bit), data
+// window = display window = [0, W−1]×[0, H−1]. Metadata entries are string attributes.
+//
+// Layout read: any scanline or tiled single-part file whose channels include R, G, B (or Y
+// alone, taken as grey), stored as HALF, FLOAT or UINT; OpenEXR converts to the slice type
+// (HALF → FLOAT is exact). A, Z and id are read when present; otherwise coverage is 1, depth
+// +inf and id 0. The image is the file's data window (its origin dropped).
+#include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/image.hpp"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfStdIO.h>
+#include <ImfStringAttribute.h>
+
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <string_view>
+
+namespace shadeproof::model {
+namespace {
+
+// Attribute names with a meaning of their own in OpenEXR: never metadata.
+constexpr std::array<std::string_view, 15> kReservedAttributes = {
+    "channels",           "compression",       "dataWindow", "displayWindow",
+    "lineOrder",          "pixelAspectRatio",  "screenWindowCenter",
+    "screenWindowWidth",  "tiles",             "type",       "name",
+    "version",            "chunkCount",        "view",       "multiView"};
+
+bool is_reserved_attribute(std::string_view name) {
+  for (std::string_view reserved : kReservedAttributes) {
+    if (name == reserved) return true;
+  }
+  return false;
+}
+
+// A slice over a planar vector of one channel, for a data window starting at (0, 0).
+template <typename T>
+Imf::Slice planar_slice(Imf::PixelType type, const std::vector<T>& plane, int width,
+                        double fill = 0.0) {
+  // OpenEXR takes a non-const base for both reading and writing; writing only reads it.
+  char* base = reinterpret_cast<char*>(const_cast<T*>(plane.data()));
+  return Imf::Slice(type, base, sizeof(T), sizeof(T) * static_cast<std::size_t>(width), 1, 1,
+                    fill);
+}
+
+std::string temporary_path(const std::string& path) {
+  return path + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
+}
+
+}  // namespace
+
+void write_exr(const std::string& path, const Image& image) {
+  const std::size_t n = image.pixel_count();
+  if (image.width <= 0 || image.height <= 0 ||
+      n != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) ||
+      image.g.size() != n || image.b.size() != n || image.coverage.size() != n ||
+      image.id.size() != n || image.depth.size() != n) {
+    throw IoError(path + ": cannot write an image whose size is " +
+                  std::to_string(image.width) + "x" + std::to_string(image.height) +
+                  " and whose channels do not all hold width·height values");
+  }
+  for (const auto& [key, value] : image.metadata) {
+    if (key.empty() || is_reserved_attribute(key)) {
+      throw IoError(path + ": metadata key \"" + key +
+                    "\" is empty or reserved by OpenEXR");
+    }
+  }
+
+  const std::string temporary = temporary_path(path);
+  try {
+    Imf::Header header(image.width, image.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    for (const auto& [key, value] : image.metadata) {
+      header.insert(key, Imf::StringAttribute(value));
+    }
+    Imf::ChannelList& channels = header.channels();
+    for (const char* name : {"R", "G", "B", "A", "Z"}) channels.insert(name, Imf::Channel(Imf::FLOAT));
+    channels.insert("id", Imf::Channel(Imf::UINT));
+
+    Imf::FrameBuffer frame;
+    frame.insert("R", planar_slice(Imf::FLOAT, image.r, image.width));
+    frame.insert("G", planar_slice(Imf::FLOAT, image.g, image.width));
+    frame.insert("B", planar_slice(Imf::FLOAT, image.b, image.width));
+    frame.insert("A", planar_slice(Imf::FLOAT, image.coverage, image.width));
+    frame.insert("Z", planar_slice(Imf::FLOAT, image.depth, image.width));
+    frame.insert("id", planar_slice(Imf::UINT, image.id, image.width));
+
+    // Our own stream, so that a failed final write (the line offset table, written by the
+    // OutputFile destructor, which swallows errors) is still seen: the stream state is checked
+    // after the file object is gone.
+    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+    if (!stream) throw IoError("cannot create the temporary file " + temporary);
+    {
+      Imf::StdOFStream exr_stream(stream, temporary.c_str());
+      Imf::OutputFile file(exr_stream, header);
+      file.setFrameBuffer(frame);
+      file.writePixels(image.height);
+    }
+    stream.flush();
+    stream.close();
+    if (!stream) throw IoError("writing " + temporary + " failed");
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+      throw IoError("cannot rename " + temporary + " to " + path);
+    }
+  } catch (const std::exception& e) {
+    std::remove(temporary.c_str());
+    throw IoError(path + ": cannot write OpenEXR file: " + e.what());
+  }
+}
+
+Image read_exr(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i window = header.dataWindow();
+    const long long w = static_cast<long long>(window.max.x) - window.min.x + 1;
+    const long long h = static_cast<long long>(window.max.y) - window.min.y + 1;
+    if (w <= 0 || h <= 0 || w > std::numeric_limits<int>::max() / 2 ||
+        h > std::numeric_limits<int>::max() / 2 || w * h > (1LL << 31)) {
+      throw IoError(path + ": unsupported data window size " + std::to_string(w) + "x" +
+                    std::to_string(h));
+    }
+
+    const Imf::ChannelList& channels = header.channels();
+    std::string present;
+    for (auto it = channels.begin(); it != channels.end(); ++it) {
+      present += (present.empty() ? "" : ", ") + std::string(it.name());
+      if (it.channel().xSampling != 1 || it.channel().ySampling != 1) {
+        throw IoError(path + ": channel " + it.name() + " is subsampled (unsupported)");
+      }
+    }
+    const bool rgb = channels.findChannel("R") && channels.findChannel("G") &&
+                     channels.findChannel("B");
+    const bool grey = !rgb && channels.findChannel("Y");
+    if (!rgb && !grey) {
+      throw IoError(path + ": no R, G, B (or Y) channels; the file has: " +
+                    (present.empty() ? std::string("none") : present));
+    }
+
+    Image image(static_cast<int>(w), static_cast<int>(h));
+    const int width = image.width;
+    // The slices address pixels in data-window coordinates: shift the base to the origin.
+    auto shifted = [&](Imf::Slice slice, std::size_t element) {
+      const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(window.min.x) *
+                                        static_cast<std::ptrdiff_t>(element) +
+                                    static_cast<std::ptrdiff_t>(window.min.y) *
+                                        static_cast<std::ptrdiff_t>(slice.yStride);
+      slice.base -= offset;
+      return slice;
+    };
+    Imf::FrameBuffer frame;
+    if (rgb) {
+      frame.insert("R", shifted(planar_slice(Imf::FLOAT, image.r, width), sizeof(float)));
+      frame.insert("G", shifted(planar_slice(Imf::FLOAT, image.g, width), sizeof(float)));
+      frame.insert("B", shifted(planar_slice(Imf::FLOAT, image.b, width), sizeof(float)));
+    } else {
+      frame.insert("Y", shifted(planar_slice(Imf::FLOAT, image.r, width), sizeof(float)));
+    }
+    // Missing channels take the slice's fill value.
+    frame.insert("A", shifted(planar_slice(Imf::FLOAT, image.coverage, width, 1.0),
+                              sizeof(float)));
+    frame.insert("Z", shifted(planar_slice(Imf::FLOAT, image.depth, width,
+                                           std::numeric_limits<double>::infinity()),
+                              sizeof(float)));
+    frame.insert("id", shifted(planar_slice(Imf::UINT, image.id, width, 0.0),
+                               sizeof(std::uint32_t)));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    if (grey) {
+      image.g = image.r;
+      image.b = image.r;
+    }
+
+    for (auto it = header.begin(); it != header.end(); ++it) {
+      if (is_reserved_attribute(it.name())) continue;
+      if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
+        image.metadata[it.name()] = text->value();
+      }
+    }
+    return image;
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw IoError(path + ": cannot read OpenEXR file: " + e.what());
+  }
+}
+
+}  // namespace shadeproof::model
