@@ -1,7 +1,7 @@
 # tests/comparisons: image I/O (EXR, PNG), the comparison metrics, thresholds and verdicts.
 file(GLOB comparisons_test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(comparisons_tests ${comparisons_test_sources})
-target_link_libraries(comparisons_tests PRIVATE
+target_link_libraries(comparisons_tests PRIVATE ZLIB::ZLIB
   shadeproof::model OpenEXR::OpenEXR PNG::PNG GTest::gtest_main shadeproof::warnings)
 if(TARGET shadeproof::compare)
   target_link_libraries(comparisons_tests PRIVATE shadeproof::compare)
