@@ -6,5 +6,7 @@ add_library(shadeproof::model ALIAS shadeproof_model)
 target_include_directories(shadeproof_model PUBLIC include)
 target_link_libraries(shadeproof_model
   PUBLIC Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG
-  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
+  # tinyobjloader's double build: OBJ coordinates are read as doubles, like the rest of the
+  # scene, and rounded to float only where a float32 backend asks (rounded_to_float32).
+  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader_double
           shadeproof::warnings shadeproof::opt_reference)

@@ -1,0 +1,89 @@
+// The "lights" entries of scene.json (docs/scene-format.md#lights).
+#include "loader_parts.hpp"
+
+namespace shadeproof::model::detail {
+
+namespace {
+
+// "attenuation": "none" | "inverse_square" | {"k0", "k1", "k2", "clamp"}:
+// f_att(d) = 1, 1/d², or 1/(k0 + k1·d + k2·d²) (min(…, 1) when clamped).
+Attenuation read_attenuation(const JsonField& field) {
+  Attenuation att;
+  if (field.value().is_string()) {
+    att.form = field.choice({"none", "inverse_square"}) == 0 ? AttenuationForm::none
+                                                             : AttenuationForm::inverse_square;
+    return att;
+  }
+  if (!field.value().is_object())
+    field.fail("expected \"none\", \"inverse_square\" or an object {k0, k1, k2, clamp}, got " +
+               json_kind(field.value()));
+  field.expect_object({"k0", "k1", "k2", "clamp"});
+  att.form = AttenuationForm::polynomial;
+  if (const auto k = field.find("k0")) att.k0 = k->non_negative();
+  if (const auto k = field.find("k1")) att.k1 = k->non_negative();
+  if (const auto k = field.find("k2")) att.k2 = k->non_negative();
+  att.clamp = boolean_or(field, "clamp", att.clamp);
+  if (att.k0 == 0 && att.k1 == 0 && att.k2 == 0)
+    field.fail("k0, k1 and k2 must not all be 0 (1/(k0 + k1 d + k2 d^2) would be infinite)");
+  return att;
+}
+
+// Either the explicit colours, or "color" scaled by the three intensities.
+void read_light_colours(const JsonField& field, Light& light) {
+  const bool explicit_style =
+      field.has("ambient") || field.has("diffuse") || field.has("specular");
+  const char* const intensities[] = {"ambient_intensity", "diffuse_intensity",
+                                     "specular_intensity"};
+  if (field.has("color")) {
+    if (explicit_style)
+      field.required("color").fail(
+          "cannot be combined with 'ambient', 'diffuse' or 'specular' (use 'color' with "
+          "'ambient_intensity', 'diffuse_intensity', 'specular_intensity', or the three "
+          "colours alone)");
+    const Color color = field.required("color").color();
+    const double ambient = field.has(intensities[0]) ? field.required(intensities[0]).non_negative() : 0.0;
+    const double diffuse = field.has(intensities[1]) ? field.required(intensities[1]).non_negative() : 1.0;
+    const double specular = field.has(intensities[2]) ? field.required(intensities[2]).non_negative() : 1.0;
+    light.ambient = color * ambient;
+    light.diffuse = color * diffuse;
+    light.specular = color * specular;
+    return;
+  }
+  for (const char* name : intensities)
+    if (field.has(name)) field.required(name).fail("needs 'color'");
+  light.ambient = color_or(field, "ambient", light.ambient);
+  light.diffuse = color_or(field, "diffuse", light.diffuse);
+  light.specular = color_or(field, "specular", light.specular);
+}
+
+}  // namespace
+
+Light read_light(const JsonField& field) {
+  if (!field.value().is_object()) field.fail("expected an object, got " + json_kind(field.value()));
+  Light light;
+  light.type = field.required("type").choice({"point", "directional"}) == 0
+                   ? LightType::point
+                   : LightType::directional;
+  if (light.type == LightType::point) {
+    field.expect_object({"type", "position", "ambient", "diffuse", "specular", "color",
+                         "ambient_intensity", "diffuse_intensity", "specular_intensity",
+                         "attenuation"});
+    light.position = field.required("position").vec3();
+    if (const auto att = field.find("attenuation")) light.attenuation = read_attenuation(*att);
+  } else {
+    if (const auto att = field.find("attenuation"))
+      att->fail("not allowed for a directional light (its attenuation is always 1)");
+    field.expect_object({"type", "direction", "ambient", "diffuse", "specular", "color",
+                         "ambient_intensity", "diffuse_intensity", "specular_intensity"});
+    const JsonField direction = field.required("direction");
+    const Vec3 d = direction.vec3();
+    if (d == Vec3::Zero()) direction.fail("must not be zero");
+    // stableNorm scales before squaring, so 1e200 or 1e-200 components neither overflow
+    // nor underflow; |d̂| = 1 within a few ulps of double.
+    light.direction = d / d.stableNorm();
+  }
+  read_light_colours(field, light);
+  return light;
+}
+
+}  // namespace shadeproof::model::detail

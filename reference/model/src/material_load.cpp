@@ -1,0 +1,65 @@
+// The "materials" object of scene.json (docs/scene-format.md#materials).
+#include "loader_parts.hpp"
+
+namespace shadeproof::model::detail {
+
+namespace {
+
+// F0 = ((η − 1)/(η + 1))², the normal-incidence reflectance of a dielectric of relative
+// index η (Fresnel at cos θ = 1).
+double normal_incidence_reflectance(double ior) {
+  const double r = (ior - 1.0) / (ior + 1.0);
+  return r * r;
+}
+
+CookTorrance read_cook_torrance(const JsonField& field) {
+  field.expect_object({"roughness", "distribution", "fresnel", "f0", "ior"});
+  CookTorrance ct;
+  if (const auto m = field.find("roughness")) ct.roughness = m->number_in(0, true, 1, false);
+  ct.distribution = choice_or(field, "distribution", {"beckmann", "ggx"}, ct.distribution);
+  ct.fresnel = choice_or(field, "fresnel", {"exact", "schlick"}, ct.fresnel);
+  if (const auto f0 = field.find("f0")) {
+    if (field.has("ior")) field.required("ior").fail("cannot be combined with 'f0' (give one)");
+    ct.f0 = f0->vec3();
+    for (std::size_t i = 0; i < 3; ++i) f0->element(i).number_in(0, false, 1, true);
+  } else if (const auto ior = field.find("ior")) {
+    ct.f0 = Color::Constant(normal_incidence_reflectance(ior->positive()));
+  }
+  return ct;
+}
+
+Material read_material(const JsonField& field, const std::string& name) {
+  field.expect_object({"ambient", "diffuse", "specular", "emission", "shininess",
+                       "specular_model", "cook_torrance", "reflect", "refract", "ior"});
+  Material m;
+  m.name = name;
+  m.ambient = color_or(field, "ambient", m.ambient);
+  m.diffuse = color_or(field, "diffuse", m.diffuse);
+  m.specular = color_or(field, "specular", m.specular);
+  m.emission = color_or(field, "emission", m.emission);
+  if (const auto n = field.find("shininess")) m.shininess = n->non_negative();
+  m.specular_model = choice_or(field, "specular_model",
+                               {"none", "phong", "blinn", "cook_torrance"}, m.specular_model);
+  if (const auto ct = field.find("cook_torrance")) m.cook_torrance = read_cook_torrance(*ct);
+  if (const auto w = field.find("reflect")) m.reflect = w->non_negative();
+  if (const auto w = field.find("refract")) m.refract = w->non_negative();
+  if (const auto ior = field.find("ior")) m.ior = ior->positive();
+  return m;
+}
+
+}  // namespace
+
+std::vector<Material> read_materials(const JsonField& field) {
+  if (!field.value().is_object())
+    field.fail("expected an object mapping names to materials, got " + json_kind(field.value()));
+  if (field.value().empty()) field.fail("must define at least one material");
+  std::vector<Material> materials;
+  for (const auto& [name, unused] : field.value().items()) {
+    const JsonField material = field.member(name);
+    if (name.empty()) material.fail("a material name must not be empty");
+    materials.push_back(read_material(material, name));
+  }
+  return materials;
+}
+
+}  // namespace shadeproof::model::detail

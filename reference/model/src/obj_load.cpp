@@ -1,0 +1,219 @@
+// Wavefront OBJ → Mesh with tinyobjloader (obj_load.hpp).
+//
+// tinyobjloader reports neither line numbers nor out-of-range indices (it skips or clamps
+// them), so the text is first scanned here: every v/vn line must hold three finite numbers
+// and every f index must address an existing element (positive indices anywhere in the
+// file, negative ones relative to the elements read so far, 0 never). The parse itself, and
+// the triangulation of polygons, is tinyobjloader's.
+#include "obj_load.hpp"
+
+#include "shadeproof/model/errors.hpp"
+
+#include <Eigen/Geometry>
+#include <tiny_obj_loader.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace shadeproof::model::detail {
+
+namespace {
+
+struct ObjScan {
+  std::size_t positions = 0, normals = 0, texcoords = 0;
+  std::size_t faces = 0;
+  std::size_t first_line_without_normals = 0;
+};
+
+[[noreturn]] void fail_line(const std::string& path, std::size_t line, const std::string& problem) {
+  throw InputError(path, "line " + std::to_string(line), problem);
+}
+
+std::vector<std::string> split_whitespace(const std::string& line) {
+  std::vector<std::string> tokens;
+  std::istringstream in(line);
+  for (std::string token; in >> token;) tokens.push_back(token);
+  return tokens;
+}
+
+bool parse_finite(const std::string& token, double& value) {
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0' && std::isfinite(value);
+}
+
+// Checks one index of kind `what` against `so_far` elements read before this line and
+// `total` in the whole file.
+void check_index(const std::string& path, std::size_t line, const std::string& token,
+                 const char* what, std::size_t so_far, std::size_t total) {
+  char* end = nullptr;
+  const long index = std::strtol(token.c_str(), &end, 10);
+  if (end == token.c_str() || *end != '\0')
+    fail_line(path, line, std::string("malformed ") + what + " index '" + token + "'");
+  const bool ok = index > 0 ? static_cast<std::size_t>(index) <= total
+                            : index < 0 && static_cast<std::size_t>(-index) <= so_far;
+  if (!ok) {
+    const std::string range = index < 0 ? std::to_string(so_far) + " defined before this line"
+                                        : std::to_string(total) + " in the file";
+    fail_line(path, line, std::string(what) + " index " + token + " is out of range (" + range +
+                              ")");
+  }
+}
+
+// Pass 1: counts, so that pass 2 can check forward (positive) references.
+ObjScan count_elements(const std::string& text) {
+  ObjScan scan;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto tokens = split_whitespace(line);
+    if (tokens.empty()) continue;
+    if (tokens[0] == "v") ++scan.positions;
+    if (tokens[0] == "vn") ++scan.normals;
+    if (tokens[0] == "vt") ++scan.texcoords;
+  }
+  return scan;
+}
+
+ObjScan scan_obj(const std::string& text, const std::string& path) {
+  const ObjScan total = count_elements(text);
+  ObjScan seen;
+  std::istringstream in(text);
+  std::size_t number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const auto tokens = split_whitespace(line);
+    if (tokens.empty() || tokens[0].starts_with("#")) continue;
+    const std::string& kind = tokens[0];
+    if (kind == "v" || kind == "vn") {
+      double value = 0;
+      if (tokens.size() < 4 || !parse_finite(tokens[1], value) ||
+          !parse_finite(tokens[2], value) || !parse_finite(tokens[3], value))
+        fail_line(path, number, "expected '" + kind + " x y z' with three finite numbers");
+      ++(kind == "v" ? seen.positions : seen.normals);
+    } else if (kind == "vt") {
+      ++seen.texcoords;
+    } else if (kind == "f") {
+      if (tokens.size() < 4) fail_line(path, number, "a face needs at least 3 vertices");
+      bool all_normals = true;
+      for (std::size_t i = 1; i < tokens.size(); ++i) {
+        // v, v/vt, v//vn or v/vt/vn
+        const std::string& t = tokens[i];
+        const auto slash1 = t.find('/');
+        const auto slash2 = slash1 == std::string::npos ? slash1 : t.find('/', slash1 + 1);
+        check_index(path, number, t.substr(0, slash1), "vertex", seen.positions, total.positions);
+        if (slash1 != std::string::npos) {
+          const std::string vt = t.substr(slash1 + 1, slash2 == std::string::npos
+                                                          ? std::string::npos
+                                                          : slash2 - slash1 - 1);
+          if (!vt.empty())
+            check_index(path, number, vt, "texture coordinate", seen.texcoords, total.texcoords);
+        }
+        if (slash2 != std::string::npos)
+          check_index(path, number, t.substr(slash2 + 1), "normal", seen.normals, total.normals);
+        else
+          all_normals = false;
+      }
+      ++seen.faces;
+      if (!all_normals && seen.first_line_without_normals == 0)
+        seen.first_line_without_normals = number;
+    }
+  }
+  return seen;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::string obj_file_problem(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) return std::strerror(ENOENT);
+  if (std::filesystem::is_directory(status)) return std::strerror(EISDIR);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::strerror(errno != 0 ? errno : EACCES);
+  return "";
+}
+
+ObjMesh load_obj(const std::string& path) {
+  const std::string text = read_text(path);
+  const ObjScan scan = scan_obj(text, path);
+
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  std::istringstream stream(text);
+  tinyobj::MaterialReader* no_materials = nullptr;  // materials are the scene's, not the MTL's
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, no_materials,
+                        /*triangulate=*/true))
+    throw InputError(path, "", "not a readable OBJ file: " + err);
+
+  ObjMesh result;
+  result.first_line_without_normals = scan.first_line_without_normals;
+  const bool with_normals = scan.faces > 0 && scan.first_line_without_normals == 0;
+  // One output vertex per distinct (position, normal) index pair.
+  std::map<std::pair<int, int>, std::uint32_t> vertex_of;
+  auto vertex = [&](const tinyobj::index_t& index) {
+    const std::pair<int, int> key{index.vertex_index, with_normals ? index.normal_index : -1};
+    const auto [it, inserted] =
+        vertex_of.emplace(key, static_cast<std::uint32_t>(result.mesh.positions.size()));
+    if (inserted) {
+      const auto p = static_cast<std::size_t>(3 * index.vertex_index);
+      result.mesh.positions.emplace_back(attrib.vertices[p], attrib.vertices[p + 1],
+                                         attrib.vertices[p + 2]);
+      if (with_normals) {
+        const auto n = static_cast<std::size_t>(3 * index.normal_index);
+        result.mesh.file_normals.emplace_back(attrib.normals[n], attrib.normals[n + 1],
+                                              attrib.normals[n + 2]);
+      }
+    }
+    return it->second;
+  };
+
+  auto position = [&](const tinyobj::index_t& i) {
+    const auto p = 3 * static_cast<std::size_t>(i.vertex_index);
+    return Vec3(attrib.vertices[p], attrib.vertices[p + 1], attrib.vertices[p + 2]);
+  };
+  for (const tinyobj::shape_t& shape : shapes) {
+    std::size_t offset = 0;
+    for (const auto count : shape.mesh.num_face_vertices) {
+      const auto* face = &shape.mesh.indices[offset];
+      offset += count;
+      // Triangulated already; a polygon left over is fanned from its first vertex.
+      for (std::size_t k = 1; k + 1 < count; ++k) {
+        const std::array<tinyobj::index_t, 3> corners = {face[0], face[k], face[k + 1]};
+        const Vec3 p0 = position(corners[0]);
+        // Zero area in object space: (p1 − p0) × (p2 − p0) exactly 0 in double.
+        if ((position(corners[1]) - p0).cross(position(corners[2]) - p0) == Vec3::Zero()) {
+          ++result.zero_area_triangles;
+          continue;
+        }
+        result.mesh.triangles.push_back(
+            {vertex(corners[0]), vertex(corners[1]), vertex(corners[2])});
+      }
+    }
+  }
+  if (result.mesh.triangles.empty())
+    throw InputError(path, "",
+                     result.zero_area_triangles > 0
+                         ? "no triangles: all " + std::to_string(result.zero_area_triangles) +
+                               " have zero area"
+                         : "no triangles (no 'f' lines)");
+  return result;
+}
+
+}  // namespace shadeproof::model::detail

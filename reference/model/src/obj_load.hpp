@@ -1,0 +1,29 @@
+// Wavefront OBJ → Mesh (private to the loader; docs/scene-format.md#obj).
+#pragma once
+
+#include "shadeproof/model/scene_io.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace shadeproof::model::detail {
+
+struct ObjMesh {
+  Mesh mesh;  // file_normals filled when every face vertex has a normal
+  // 0 when every face vertex has a normal, else the first line of a face with one missing.
+  std::size_t first_line_without_normals = 0;
+  std::uint64_t zero_area_triangles = 0;
+};
+
+// Reads `path` (polygons fan-triangulated by tinyobjloader, vertices split where
+// position/normal index pairs differ, zero-area triangles skipped and counted). Throws
+// InputError(path, "line N", problem) for a malformed line or an index out of range, and
+// InputError(path, "", problem) for a file with no triangle left. The caller reports files
+// that cannot be opened (it knows the scene's JSON pointer): see obj_file_problem.
+ObjMesh load_obj(const std::string& path);
+
+// "" when `path` is a readable regular file, else why not ("No such file or directory",
+// "Is a directory", "Permission denied").
+std::string obj_file_problem(const std::string& path);
+
+}  // namespace shadeproof::model::detail
