@@ -1,0 +1,9 @@
+# tests/model: the scene loader, OBJ reader, primitives and scene functions (model_tests).
+file(GLOB model_test_sources CONFIGURE_DEPENDS *_test.cpp)
+add_executable(model_tests ${model_test_sources})
+target_link_libraries(model_tests PRIVATE shadeproof::model nlohmann_json::nlohmann_json
+                      GTest::gtest_main shadeproof::warnings)
+target_compile_definitions(model_tests PRIVATE
+  SHADEPROOF_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 30)
+
