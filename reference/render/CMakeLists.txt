@@ -20,3 +20,6 @@ target_link_libraries(shadeproof_reference
   PUBLIC shadeproof::model
   PRIVATE shadeproof::formulas TBB::tbb shadeproof::warnings shadeproof::opt_reference)
 
+if(SHADEPROOF_BUILD_BENCHMARKS)
+  add_subdirectory(../bench ${CMAKE_CURRENT_BINARY_DIR}/bench)
+endif()
