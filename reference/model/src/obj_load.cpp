@@ -28,6 +28,10 @@ namespace {
 
 struct ObjScan {
   std::size_t positions = 0, normals = 0, texcoords = 0;
+  // The v and vn values, in file order (the order tinyobjloader indexes them), read with
+  // strtod: correctly rounded, where tinyobjloader's own reader is not (it reads "0.6" one
+  // ulp off).
+  std::vector<Vec3> position_values, normal_values;
   std::size_t faces = 0;
   std::size_t first_line_without_normals = 0;
 };
@@ -43,7 +47,7 @@ std::vector<std::string> split_whitespace(const std::string& line) {
   return tokens;
 }
 
-bool parse_finite(const std::string& token, double& value) {
+bool parse_finite(const std::string& token, double& value) {  // strtod: correctly rounded
   char* end = nullptr;
   errno = 0;
   value = std::strtod(token.c_str(), &end);
@@ -93,11 +97,12 @@ ObjScan scan_obj(const std::string& text, const std::string& path) {
     if (tokens.empty() || tokens[0].starts_with("#")) continue;
     const std::string& kind = tokens[0];
     if (kind == "v" || kind == "vn") {
-      double value = 0;
-      if (tokens.size() < 4 || !parse_finite(tokens[1], value) ||
-          !parse_finite(tokens[2], value) || !parse_finite(tokens[3], value))
+      Vec3 value;
+      if (tokens.size() < 4 || !parse_finite(tokens[1], value.x()) ||
+          !parse_finite(tokens[2], value.y()) || !parse_finite(tokens[3], value.z()))
         fail_line(path, number, "expected '" + kind + " x y z' with three finite numbers");
       ++(kind == "v" ? seen.positions : seen.normals);
+      (kind == "v" ? seen.position_values : seen.normal_values).push_back(value);
     } else if (kind == "vt") {
       ++seen.texcoords;
     } else if (kind == "f") {
@@ -165,6 +170,9 @@ ObjMesh load_obj(const std::string& path) {
   ObjMesh result;
   result.first_line_without_normals = scan.first_line_without_normals;
   const bool with_normals = scan.faces > 0 && scan.first_line_without_normals == 0;
+  auto position = [&](const tinyobj::index_t& i) {
+    return scan.position_values.at(static_cast<std::size_t>(i.vertex_index));
+  };
   // One output vertex per distinct (position, normal) index pair.
   std::map<std::pair<int, int>, std::uint32_t> vertex_of;
   auto vertex = [&](const tinyobj::index_t& index) {
@@ -172,22 +180,14 @@ ObjMesh load_obj(const std::string& path) {
     const auto [it, inserted] =
         vertex_of.emplace(key, static_cast<std::uint32_t>(result.mesh.positions.size()));
     if (inserted) {
-      const auto p = static_cast<std::size_t>(3 * index.vertex_index);
-      result.mesh.positions.emplace_back(attrib.vertices[p], attrib.vertices[p + 1],
-                                         attrib.vertices[p + 2]);
-      if (with_normals) {
-        const auto n = static_cast<std::size_t>(3 * index.normal_index);
-        result.mesh.file_normals.emplace_back(attrib.normals[n], attrib.normals[n + 1],
-                                              attrib.normals[n + 2]);
-      }
+      result.mesh.positions.push_back(position(index));
+      if (with_normals)
+        result.mesh.file_normals.push_back(
+            scan.normal_values.at(static_cast<std::size_t>(index.normal_index)));
     }
     return it->second;
   };
 
-  auto position = [&](const tinyobj::index_t& i) {
-    const auto p = 3 * static_cast<std::size_t>(i.vertex_index);
-    return Vec3(attrib.vertices[p], attrib.vertices[p + 1], attrib.vertices[p + 2]);
-  };
   for (const tinyobj::shape_t& shape : shapes) {
     std::size_t offset = 0;
     for (const auto count : shape.mesh.num_face_vertices) {
