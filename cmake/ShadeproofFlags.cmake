@@ -1,5 +1,13 @@
 # Warning and optimisation flags as INTERFACE targets: a target opts in by linking them.
 
+# GCC 12.2 (Debian 12) at -O2 and above: SLP vectorisation drops the rounding in
+# `(double)(float)x` when two neighbouring doubles are rounded that way, returning x itself
+# (0.1 stays 0.1 instead of 0.10000000149011612). Rounding to float32 is what this project
+# measures, so SLP vectorisation is off for every target; explicit SIMD (Highway) is unaffected.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
+
 add_library(shadeproof_warnings INTERFACE)
 add_library(shadeproof::warnings ALIAS shadeproof_warnings)
 target_compile_options(shadeproof_warnings INTERFACE
