@@ -1,0 +1,64 @@
+// POV-Ray 3.7 as an independent reference: the scene exported to SDL, each term classified
+// (exact, approximate, not expressible), povray run headless in a fresh temporary directory
+// with a time limit, its image read back as linear floats. docs/povray.md says what maps how
+// and which facts about POV-Ray were verified by which test render.
+#pragma once
+
+#include "shadeproof/model/image.hpp"
+#include "shadeproof/model/scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace shadeproof::povray {
+
+struct Options {
+  std::string executable = "povray";  // looked up on PATH unless it contains a '/'
+  double timeout_seconds = 120;       // the process group is killed after this
+  bool keep_files = false;            // keep the temporary directory (its path goes to the log)
+};
+
+enum class Fidelity { exact, approximate, not_expressible };
+
+// One term of the scene and how POV-Ray expresses it, e.g.
+// {"attenuation k0+k1·d+k2·d² on light 2", not_expressible, "POV-Ray's fade is 2/(1+(d/D)^p)"}.
+struct TermClass {
+  std::string term;
+  Fidelity fidelity;
+  std::string why;
+};
+
+const char* to_string(Fidelity fidelity);
+
+// Every term the scene uses, in scene order (camera, lights, materials in use, objects,
+// environment). Deterministic.
+std::vector<TermClass> classify(const model::Scene& scene);
+
+// The SDL text of the scene. Deterministic; only numbers formatted here reach it (no text of
+// the scene: names are left out), so no directive can come from the scene. Terms that are
+// not expressible are written as closely as POV-Ray allows; render() refuses them.
+std::string export_sdl(const model::Scene& scene);
+
+struct Log {
+  std::string version;            // "POV-Ray 3.7.0.10.unofficial"
+  std::vector<TermClass> terms;   // classify(scene)
+  std::string command;            // the argument vector, space-separated
+  std::string output_format;      // "png16" or "exr-half"
+  double seconds = 0;             // wall-clock time of the povray process
+  std::string stderr_text;        // everything povray wrote to stderr
+  std::string directory;          // the temporary directory (removed unless keep_files)
+};
+
+// Runs `<executable> --version` (POV-Ray 3.7 prints its banner to stderr and exits 0) and
+// checks that it is POV-Ray 3.7. On false, *why says what is wrong.
+bool available(const Options& options, std::string* why);
+
+// Renders the scene with POV-Ray. R, G, B: the output converted to linear float (16-bit PNG:
+// v/65535; EXR: POV-Ray's half floats). POV-Ray gives no coverage, id or depth: coverage is 1
+// and id 0 everywhere, depth +inf, and metadata "shadeproof:coverage" = "unknown".
+// Throws model::NotExpressible naming the first term that is not expressible and why,
+// model::BackendUnavailable when povray cannot be started, model::IoError with POV-Ray's
+// message (its stderr) when it fails or is killed at the time limit.
+model::Image render(const model::Scene& scene, const Options& options, Log* log = nullptr);
+
+}  // namespace shadeproof::povray

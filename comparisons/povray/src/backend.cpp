@@ -1,0 +1,173 @@
+// available, render, run_sdl: the POV-Ray process around the exported SDL.
+#include "mapping.hpp"
+#include "process.hpp"
+#include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/png_io.hpp"
+#include "shadeproof/povray/povray_runner.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace shadeproof::povray {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The last lines of POV-Ray's stderr: its banner comes first, the error last.
+std::string tail(const std::string& text, std::size_t max_chars = 2000) {
+  return text.size() <= max_chars ? text : "…" + text.substr(text.size() - max_chars);
+}
+
+// A fresh private directory, removed by the destructor unless kept.
+class TempDir {
+ public:
+  TempDir() {
+    const char* root = std::getenv("TMPDIR");
+    std::string pattern = std::string(root && *root ? root : "/tmp") + "/shadeproof-povray-XXXXXX";
+    if (mkdtemp(pattern.data()) == nullptr)
+      throw model::IoError(pattern + ": cannot create a temporary directory");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    if (!keep_) fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  void keep() { keep_ = true; }
+
+ private:
+  fs::path path_;
+  bool keep_ = false;
+};
+
+std::string first_line_with(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.find(what) != std::string::npos) return line;
+  return {};
+}
+
+}  // namespace
+
+const char* to_string(Fidelity fidelity) {
+  switch (fidelity) {
+    case Fidelity::exact: return "exact";
+    case Fidelity::approximate: return "approximate";
+    case Fidelity::not_expressible: return "not expressible";
+  }
+  return "?";
+}
+
+std::vector<TermClass> classify(const model::Scene& scene) {
+  return detail::map_scene(scene).terms;
+}
+
+std::vector<std::string> povray_arguments(const Options& options, int width, int height,
+                                          OutputFormat format) {
+  const bool png = format == OutputFormat::png16;
+  return {options.executable, "-D", "-A", "-V", "-GD", "-GR", "-GS",
+          "+W" + std::to_string(width), "+H" + std::to_string(height),
+          png ? "+FN16" : "+FE", "File_Gamma=1.0", "Output_Alpha=off", "+Iscene.pov",
+          png ? "+Oout.png" : "+Oout.exr"};
+}
+
+bool available(const Options& options, std::string* why) {
+  auto fail = [&](std::string reason) {
+    if (why) *why = std::move(reason);
+    return false;
+  };
+  TempDir dir;
+  const auto result = detail::run_process({options.executable, "--version"}, dir.path(),
+                                          dir.path() / "stdout.txt", dir.path() / "stderr.txt",
+                                          std::min(options.timeout_seconds, 30.0));
+  if (!result.started) return fail(options.executable + ": " + result.start_error);
+  if (result.timed_out) return fail(options.executable + " --version did not finish");
+  const std::string text = read_text(dir.path() / "stderr.txt") + read_text(dir.path() / "stdout.txt");
+  const std::string line = first_line_with(text, "POV-Ray 3.7");
+  if (result.exit_code != 0 || line.empty())
+    return fail(options.executable + " --version: not POV-Ray 3.7 (exit " +
+                std::to_string(result.exit_code) + "): " + tail(text, 300));
+  if (why) *why = line;
+  return true;
+}
+
+model::Image run_sdl(const std::string& sdl, int width, int height, OutputFormat format,
+                     const Options& options, Log* log) {
+  TempDir dir;
+  if (options.keep_files) dir.keep();
+  {
+    std::ofstream out(dir.path() / "scene.pov", std::ios::binary);
+    out << sdl;
+    if (!out) throw model::IoError((dir.path() / "scene.pov").string() + ": cannot write");
+  }
+  const auto args = povray_arguments(options, width, height, format);
+  const auto result = detail::run_process(args, dir.path(), dir.path() / "stdout.txt",
+                                          dir.path() / "stderr.txt", options.timeout_seconds);
+  const std::string err = read_text(dir.path() / "stderr.txt");
+  if (log) {
+    log->command.clear();
+    for (const auto& a : args) log->command += (log->command.empty() ? "" : " ") + a;
+    log->output_format = format == OutputFormat::png16 ? "png16" : "exr-half";
+    log->seconds = result.seconds;
+    log->stderr_text = err;
+    log->directory = dir.path().string();
+  }
+  if (!result.started)
+    throw model::BackendUnavailable(options.executable + ": cannot start: " + result.start_error);
+  if (result.timed_out)
+    throw model::IoError(options.executable + ": killed after " +
+                         std::to_string(options.timeout_seconds) + " s (time limit); stderr: " +
+                         tail(err));
+  const fs::path image_path = dir.path() / (format == OutputFormat::png16 ? "out.png" : "out.exr");
+  if (result.exit_code != 0 || !fs::exists(image_path)) {
+    throw model::IoError(options.executable + " failed (" +
+                         (result.signal ? "signal " + std::to_string(result.signal)
+                                        : "exit " + std::to_string(result.exit_code)) +
+                         "): " + tail(err));
+  }
+  model::Image image = format == OutputFormat::png16
+                           ? model::read_png(image_path.string(), model::PngEncoding::kLinear)
+                           : model::read_exr(image_path.string());
+  if (image.width != width || image.height != height)
+    throw model::IoError(image_path.string() + ": POV-Ray wrote " + std::to_string(image.width) +
+                         "×" + std::to_string(image.height) + ", not " + std::to_string(width) +
+                         "×" + std::to_string(height));
+  image.coverage.assign(image.pixel_count(), 1.0f);
+  image.id.assign(image.pixel_count(), 0u);
+  image.depth.assign(image.pixel_count(), std::numeric_limits<float>::infinity());
+  image.metadata["shadeproof:coverage"] = "unknown";
+  image.metadata["shadeproof:povray_format"] = format == OutputFormat::png16 ? "png16" : "exr-half";
+  return image;
+}
+
+model::Image render(const model::Scene& scene, const Options& options, Log* log) {
+  const detail::Mapping mapping = detail::map_scene(scene);
+  if (log) log->terms = mapping.terms;
+  for (const auto& term : mapping.terms) {
+    if (term.fidelity == Fidelity::not_expressible)
+      throw model::NotExpressible("povray: " + term.term + ": " + term.why);
+  }
+  std::string version;
+  if (!available(options, &version)) throw model::BackendUnavailable("povray: " + version);
+  if (log) log->version = version;
+  // 16-bit PNG (step 1/65535) when no value can exceed 1; half-float EXR otherwise (its
+  // 11-bit significand is far coarser, so PNG is preferred whenever it cannot clip).
+  const OutputFormat format =
+      detail::value_bound(scene) <= 1.0 ? OutputFormat::png16 : OutputFormat::exr;
+  model::Image image = run_sdl(export_sdl(scene), scene.camera.width, scene.camera.height,
+                               format, options, log);
+  return image;
+}
+
+}  // namespace shadeproof::povray

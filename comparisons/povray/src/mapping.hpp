@@ -1,0 +1,56 @@
+// The scene translated into POV-Ray's terms: the numbers the exporter writes and, for each
+// term, how faithfully they express it. One function computes both, so the SDL and the
+// classification cannot disagree.
+#pragma once
+
+#include "shadeproof/model/scene.hpp"
+#include "shadeproof/povray/povray_backend.hpp"
+
+#include <vector>
+
+namespace shadeproof::povray::detail {
+
+using model::Color;
+using model::Vec3;
+
+// light_source { position, color colour [parallel point_at] [fade_distance D fade_power p] }
+struct PovLight {
+  Vec3 position{0, 0, 0};
+  bool parallel = false;
+  Vec3 point_at{0, 0, 0};
+  Color colour{0, 0, 0};
+  bool fade = false;
+  double fade_distance = 1, fade_power = 1;
+};
+
+// texture { pigment { rgbt <pigment, transmit> } finish { … } } [interior { ior }]
+struct PovFinish {
+  Color pigment{1, 1, 1};
+  double transmit = 0;
+  Color ambient{0, 0, 0};   // finish ambient (colour); POV multiplies it by pigment and ambient_light
+  double diffuse = 0;       // with brilliance 1
+  Color emission{0, 0, 0};  // POV multiplies it by the pigment
+  double phong = 0, phong_size = 1;
+  double specular = 0, roughness = 1;
+  double reflection = 0;
+  double ior = 1;
+  bool interior = false;
+};
+
+struct Mapping {
+  Color ambient_light{0, 0, 0};
+  std::vector<PovLight> lights;
+  std::vector<PovFinish> finishes;  // parallel to scene.materials
+  bool environment_sphere = false;  // secondary rays see an enclosing no_image sphere
+  double environment_radius = 1;
+  Vec3 environment_center{0, 0, 0};
+  std::vector<TermClass> terms;
+};
+
+Mapping map_scene(const model::Scene& scene);
+
+// The largest value any pixel can take (an upper bound, +inf when unbounded): above 1 the
+// image is read from EXR, otherwise from a 16-bit PNG (which clips at 1).
+double value_bound(const model::Scene& scene);
+
+}  // namespace shadeproof::povray::detail

@@ -1,0 +1,149 @@
+// The runner's failure paths: povray missing, failing on bad SDL, hanging; and the temporary
+// directory removed in every case.
+#include "povray_test_util.hpp"
+#include "scene_fixture.hpp"
+#include "shadeproof/model/errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace shadeproof::povray::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A private TMPDIR for one test: the runner's temporary directories go there, so the test can
+// see that none is left behind. Restores the previous TMPDIR.
+class PrivateTmp {
+ public:
+  PrivateTmp() {
+    const char* old = std::getenv("TMPDIR");
+    if (old) old_ = old;
+    had_old_ = old != nullptr;
+    std::string pattern = (fs::temp_directory_path() / "povray-test-XXXXXX").string();
+    EXPECT_NE(mkdtemp(pattern.data()), nullptr);
+    root_ = pattern;
+    setenv("TMPDIR", root_.c_str(), 1);
+  }
+  ~PrivateTmp() {
+    if (had_old_) setenv("TMPDIR", old_.c_str(), 1);
+    else unsetenv("TMPDIR");
+    fs::remove_all(root_);
+  }
+  const fs::path& root() const { return root_; }
+  bool empty() const { return fs::is_empty(root_); }
+  std::string listing() const {
+    std::string names;
+    for (const auto& entry : fs::recursive_directory_iterator(root_))
+      names += entry.path().string() + "\n";
+    return names;
+  }
+
+ private:
+  fs::path root_;
+  std::string old_;
+  bool had_old_ = false;
+};
+
+TEST(PovrayRunner, MissingExecutableIsUnavailable) {
+  PrivateTmp tmp;
+  Options options;
+  options.executable = "/nonexistent/povray";
+  std::string why;
+  EXPECT_FALSE(available(options, &why));
+  EXPECT_NE(why.find("/nonexistent/povray"), std::string::npos) << why;
+  EXPECT_THROW(render(tiny_scene(), options), model::BackendUnavailable);
+  EXPECT_THROW(run_sdl("#version 3.7;\n", 2, 2, OutputFormat::png16, options),
+               model::BackendUnavailable);
+  EXPECT_TRUE(tmp.empty()) << tmp.listing();
+}
+
+TEST(PovrayRunner, NotPovrayIsUnavailable) {
+  Options options;
+  options.executable = "/bin/true";  // exits 0 without a POV-Ray banner
+  std::string why;
+  EXPECT_FALSE(available(options, &why));
+  EXPECT_NE(why.find("not POV-Ray 3.7"), std::string::npos) << why;
+}
+
+TEST(PovrayRunner, BadSdlFailsWithPovraysMessage) {
+  SHADEPROOF_REQUIRE_POVRAY();
+  PrivateTmp tmp;
+  Log log;
+  try {
+    run_sdl("#version 3.7;\nsphere { <0,0,0> 1 foo }\n", 4, 4, OutputFormat::png16, Options{},
+            &log);
+    FAIL() << "expected IoError";
+  } catch (const model::IoError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("line 2"), std::string::npos) << what;
+    EXPECT_NE(what.find("Parse Error"), std::string::npos) << what;
+  }
+  EXPECT_NE(log.stderr_text.find("Parse Error"), std::string::npos);
+  EXPECT_TRUE(tmp.empty()) << tmp.listing();
+}
+
+TEST(PovrayRunner, HangingProcessIsKilledAtTheLimit) {
+  // The fake povray lives outside the runner's TMPDIR so that "nothing left" is checkable.
+  std::string dir_pattern = (fs::temp_directory_path() / "povray-fake-XXXXXX").string();
+  ASSERT_NE(mkdtemp(dir_pattern.data()), nullptr);
+  PrivateTmp tmp;
+  const fs::path fake = fs::path(dir_pattern) / "povray";
+  {
+    std::ofstream script(fake);
+    script << "#!/bin/sh\nsleep 30\n";
+  }
+  fs::permissions(fake, fs::perms::owner_all);
+  Options options;
+  options.executable = fake.string();
+  options.timeout_seconds = 0.5;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    run_sdl("#version 3.7;\n", 2, 2, OutputFormat::png16, options);
+    FAIL() << "expected IoError";
+  } catch (const model::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("time limit"), std::string::npos) << e.what();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 5.0);  // the sleep (30 s) was killed with its shell
+  EXPECT_TRUE(tmp.empty()) << tmp.listing();
+  fs::remove_all(dir_pattern);
+}
+
+// The tiny scene can exceed 1 (Ka·Ia + Kd + Ks = 1.25 at d = 0): EXR. With Ks = 0.2 the bound
+// is 0.95: 16-bit PNG.
+TEST(PovrayRunner, OutputFormatFollowsTheValueBound) {
+  SHADEPROOF_REQUIRE_POVRAY();
+  Log log;
+  const auto image = render(tiny_scene(), Options{}, &log);
+  EXPECT_EQ(log.output_format, "exr-half");
+  EXPECT_NE(log.command.find("+FE"), std::string::npos);
+  EXPECT_EQ(image.width, 4);
+}
+
+TEST(PovrayRunner, SuccessfulRenderLeavesNothingBehind) {
+  SHADEPROOF_REQUIRE_POVRAY();
+  PrivateTmp tmp;
+  Log log;
+  auto scene = tiny_scene();
+  scene.materials[0].specular = {0.2, 0.2, 0.2};
+  const auto image = render(scene, Options{}, &log);
+  EXPECT_EQ(image.width, 4);
+  EXPECT_EQ(image.height, 2);
+  EXPECT_EQ(image.metadata.at("shadeproof:coverage"), "unknown");
+  EXPECT_EQ(log.output_format, "png16");
+  EXPECT_NE(log.version.find("3.7"), std::string::npos);
+  EXPECT_NE(log.command.find("+FN16"), std::string::npos);
+  EXPECT_TRUE(tmp.empty()) << tmp.listing();
+}
+
+}  // namespace
+}  // namespace shadeproof::povray::test
