@@ -1,1 +1,22 @@
-# fast/: the optimised SIMD rasterizer
+# fast/: the optimised SIMD rasterizer (Google Highway with run-time dispatch, tiles, oneTBB).
+# It links the scene model only: never reference/formulas or reference/render (the oracle must
+# not share code with what it checks).
+add_library(shadeproof_fast STATIC
+  src/frame_setup.cpp
+  src/normals.cpp
+  src/triangle_setup.cpp
+  src/binning.cpp
+  src/render.cc
+  src/fast_renderer.cpp)
+add_library(shadeproof::fast ALIAS shadeproof_fast)
+target_include_directories(shadeproof_fast PUBLIC include PRIVATE src)
+target_link_libraries(shadeproof_fast
+  PUBLIC shadeproof::model
+  PRIVATE hwy::hwy hwy::hwy_contrib TBB::tbb shadeproof::warnings shadeproof::opt_fast)
+
+if(SHADEPROOF_BUILD_BENCHMARKS)
+  add_executable(fast_bench bench/fast_bench.cc bench/scenes.cpp)
+  target_include_directories(fast_bench PRIVATE src bench)
+  target_link_libraries(fast_bench PRIVATE shadeproof::fast hwy::hwy hwy::hwy_contrib TBB::tbb
+    benchmark::benchmark shadeproof::warnings shadeproof::opt_fast)
+endif()

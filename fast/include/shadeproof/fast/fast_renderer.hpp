@@ -14,12 +14,15 @@ namespace shadeproof::fast {
 
 enum class Mode { accurate, fast };
 // automatic: the best target this CPU supports; scalar: Highway's portable fallback.
-enum class Target { automatic, avx3, avx2, sse4, scalar };
+enum class Target { automatic, avx3, avx2, sse4, ssse3, scalar };
 
 struct Options {
   Mode mode = Mode::accurate;
   Target target = Target::automatic;
   int threads = 0;  // 0: all hardware threads
+  // Run the one all-features kernel instead of the kernels specialised per draw (the
+  // benchmarks' baseline; the image agrees to rounding).
+  bool generic_kernel = false;
 };
 
 struct Log {

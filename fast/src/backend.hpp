@@ -1,0 +1,34 @@
+// One Highway target's entry points, as plain function pointers (render.cc fills one per
+// compiled target). Callers pick a Backend once per frame; everything per pixel runs inside.
+#pragma once
+
+#include "frame.hpp"
+#include "tile.hpp"
+
+#include "shadeproof/fast/fast_renderer.hpp"
+#include "shadeproof/model/image.hpp"
+
+#include <cstddef>
+
+namespace shadeproof::fast::detail {
+
+struct Backend {
+  const char* name;  // Highway's target name, e.g. "AVX3"
+  // Per-vertex (Gouraud) and per-face (flat) lighting, SIMD over the vertices.
+  void (*light_vertices)(Frame& frame);
+  // Rasterize, shade and store every tile, over `threads` threads (0: all).
+  void (*render_tiles)(const Frame& frame, model::Image& image, int threads, TileCounts* counts);
+  // The shading kernel of `key` over n points (n a multiple of `lanes`), for benchmarks.
+  void (*shade_points)(const KernelKey& key, const DrawParams& params, std::size_t n,
+                       const float* const* in, float* const* out);
+  std::size_t lanes;  // float32 lanes per vector
+  double (*fma_peak_loop)(std::size_t iterations);  // returns a value to keep the loop alive
+};
+
+// The backend of the target Highway would dispatch to now (respects
+// hwy::SetSupportedTargetsForTest).
+const Backend& dispatched_backend();
+// The backend of an explicit target; nullptr when this CPU or build lacks it.
+const Backend* backend_for(Target target);
+
+}  // namespace shadeproof::fast::detail

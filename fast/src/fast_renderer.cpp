@@ -1,0 +1,64 @@
+// render(): the frame in order — set-up (double), per-vertex lighting (SIMD), triangle
+// set-up and binning (double), then the tiles (SIMD, threads).
+#include "shadeproof/fast/fast_renderer.hpp"
+
+#include "backend.hpp"
+#include "frame.hpp"
+
+#include "shadeproof/model/errors.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+namespace shadeproof::fast {
+
+const char* target_name(Target target) {
+  switch (target) {
+    case Target::automatic: return "auto";
+    case Target::avx3: return "avx3";
+    case Target::avx2: return "avx2";
+    case Target::sse4: return "sse4";
+    case Target::ssse3: return "ssse3";
+    case Target::scalar: return "scalar";
+  }
+  return "?";
+}
+
+model::Image render(const model::Scene& scene, const Options& options, Log* log) {
+  const auto start = std::chrono::steady_clock::now();
+  const detail::Backend* backend = detail::backend_for(options.target);
+  if (backend == nullptr)
+    throw model::NotExpressible(std::string("the fast rasterizer's target '") +
+                                target_name(options.target) +
+                                "' is not supported by this CPU or build");
+  detail::Frame frame = detail::prepare_frame(scene, options.mode);
+  if (options.generic_kernel)
+    for (auto& draw : frame.draws) draw.key.generic = true;
+  backend->light_vertices(frame);
+  detail::setup_triangles(frame);
+  detail::bin_triangles(frame);
+
+  model::Image image(frame.width, frame.height);
+  detail::TileCounts counts;
+  backend->render_tiles(frame, image, options.threads, &counts);
+
+  if (log != nullptr) {
+    log->target = backend->name;
+    log->triangles = frame.counters.triangles;
+    log->zero_area_triangles = frame.counters.zero_area;
+    log->culled_triangles = frame.counters.culled;
+    log->clipped_triangles = frame.counters.clipped;
+    log->dropped_triangles = frame.counters.dropped;
+    log->covered_pixels = counts.covered;
+    log->nonfinite_pixels = counts.nonfinite;
+    std::set<std::string> kernels;
+    for (const auto& draw : frame.draws) kernels.insert(detail::kernel_name(draw.key));
+    log->kernels.assign(kernels.begin(), kernels.end());
+    log->seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return image;
+}
+
+}  // namespace shadeproof::fast

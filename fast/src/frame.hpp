@@ -1,0 +1,149 @@
+// The frame as the fast path sees it: the scene reduced to float32 shading parameters, the
+// per-vertex data in double, and the set-up triangles binned into tiles. Plain data, no SIMD
+// types (those live in the -inl.h kernels).
+#pragma once
+
+#include "shadeproof/fast/fast_renderer.hpp"
+#include "shadeproof/model/scene.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shadeproof::fast::detail {
+
+inline constexpr int kTileSize = 64;  // pixels per tile side (a tile's buffers fit in L1/L2)
+
+// The specular term of a draw, one shading kernel each. Cook–Torrance is split by its
+// distribution and Fresnel form so that each kernel computes one formula only.
+enum class SpecKind : std::uint8_t {
+  none, phong, blinn, ct_beckmann_schlick, ct_beckmann_exact, ct_ggx_schlick, ct_ggx_exact
+};
+inline constexpr int kSpecKinds = 7;
+const char* spec_kind_name(SpecKind kind);
+
+// One light as a draw sees it: the colour products with its material precomputed in double
+// and rounded once (Ka⊗Ia,i, Kd⊗Id,i, Ks⊗Is,i).
+struct DrawLight {
+  bool directional = false;
+  float position[3] = {0, 0, 0};  // point: S; directional: L = −direction (unit)
+  float ambient[3] = {0, 0, 0};
+  float diffuse[3] = {0, 0, 0};
+  float specular[3] = {0, 0, 0};
+  bool attenuated = false;  // f_att = min(1/(k0 + k1·d + k2·d²), att_max); 1/d² is (0, 0, 1)
+  float k0 = 1, k1 = 0, k2 = 0;
+  float att_max = 0;  // 1 when clamped, +inf otherwise
+};
+
+struct Sky {
+  bool present = false;
+  float zenith[3], horizon[3], ground[3], checker[3];
+  int cells = 0;
+};
+
+// Everything uniform over one draw (one object): what the shading kernel reads.
+struct DrawParams {
+  SpecKind spec = SpecKind::none;
+  bool local_viewer = true;
+  bool two_sided = false;
+  bool environment = false;  // reflect > 0 or refract > 0, with a sky
+  float base[3] = {0, 0, 0};  // E + Ka⊗Ia (the terms independent of the lights)
+  float shininess = 1;
+  float roughness = 0.3f;
+  float f0[3] = {0.04f, 0.04f, 0.04f};
+  float eta[3] = {1.5f, 1.5f, 1.5f};  // exact Fresnel: η = (1 + √F0)/(1 − √F0) per channel
+  float reflect = 0, refract = 0, ior = 1.5f;
+  float eye[3] = {0, 0, 0};
+  float view_dir[3] = {0, 0, 1};  // infinite viewer: V = −forward
+  std::vector<DrawLight> lights;
+  Sky sky;
+};
+
+// The kernel a draw runs: chosen per draw from the features it uses.
+struct KernelKey {
+  SpecKind spec = SpecKind::none;
+  bool local_viewer = true;
+  bool environment = false;
+  bool accurate = true;
+  bool generic = false;  // the all-features kernel (benchmark baseline)
+};
+std::string kernel_name(const KernelKey& key);
+
+// A vertex of an object after the world transform: position and unit normal, double.
+struct WorldVertex {
+  model::Vec3 p;
+  model::Vec3 n;
+};
+
+struct Draw {
+  const model::Object* object = nullptr;
+  model::Shading shading = model::Shading::phong;
+  bool screen_interpolation = false;
+  std::uint32_t first_id = 0;
+  DrawParams params;
+  KernelKey key;
+  // Vertices as lit: one per mesh vertex, or one per triangle corner when normals are `face`
+  // (then corner c of triangle t is vertex 3t + c).
+  std::vector<WorldVertex> vertices;
+  bool per_corner = false;
+  std::vector<model::Vec3> positions;  // world position per mesh vertex
+  std::vector<std::array<float, 3>> vertex_colors;  // gouraud: per vertex; flat: per triangle
+};
+
+// A screen-space sub-triangle after clipping, snapping, culling and orientation (A < 0).
+// Planes are f(x, y) = c + ax·x + ay·y in pixel indices (the sample is the pixel centre).
+struct Plane {
+  double ax = 0, ay = 0, c = 0;
+};
+struct Triangle {
+  std::int32_t X[3], Y[3];       // snapped, 1/256 pixel
+  std::int32_t x0, y0, x1, y1;   // covered pixel bounding box, inclusive, inside the image
+  std::uint32_t id;              // primitive id
+  std::uint32_t draw;            // index into Frame::draws
+  std::uint8_t top_left;         // bit e: edge e (0→1, 1→2, 2→0) is top-left
+  Plane q[3];                    // b_i/w_i (perspective weights before normalisation)
+  Plane b[3];                    // b_i (screen barycentrics)
+  Plane q_sum;                   // Σ b_i/w_i = 1/w (depth)
+  std::uint32_t attr;            // offset into Frame::attributes
+};
+
+// Attributes per sub-triangle vertex, in Frame::attributes at Triangle::attr:
+// phong: P0 P1 P2 N0 N1 N2 (18 floats); gouraud: C0 C1 C2 (9); flat: C (3).
+inline constexpr int kPhongAttributes = 18;
+inline constexpr int kGouraudAttributes = 9;
+inline constexpr int kFlatAttributes = 3;
+
+struct Counters {
+  std::uint64_t triangles = 0, zero_area = 0, culled = 0, clipped = 0, dropped = 0;
+};
+
+struct Frame {
+  int width = 0, height = 0;
+  float near_plane = 0, far_plane = 0;  // the per-pixel depth range test
+  double clip_near = 0;                 // the clipping plane w = near, exactly as given
+  float background[3] = {0, 0, 0};
+  // Camera in double for the projection.
+  model::Vec3 eye, right, up, forward;
+  double tan_half_fov = 1, aspect = 1;
+  bool accurate = true;
+  std::vector<Draw> draws;
+  std::vector<Triangle> triangles;  // ascending primitive id
+  std::vector<float> attributes;
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<std::vector<std::uint32_t>> bins;  // per tile, triangle indices ascending
+  Counters counters;
+};
+
+// Stages in plain C++ (double precision where the conventions need exactness).
+// frame_setup.cpp: camera, draws, shading parameters, world vertices. Throws NotExpressible.
+Frame prepare_frame(const model::Scene& scene, Mode mode);
+// normals.cpp: the lecture's vertex normals n = Σnᵢ/|Σnᵢ| (average, area, angle weights).
+std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
+                                        const model::Mesh& mesh, model::VertexWeighting w);
+// triangle_setup.cpp: clip, project, snap, cull, orient, planes and attributes.
+void setup_triangles(Frame& frame);
+// binning.cpp
+void bin_triangles(Frame& frame);
+
+}  // namespace shadeproof::fast::detail

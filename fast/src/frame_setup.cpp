@@ -1,0 +1,201 @@
+// Frame set-up: the camera basis, and per object the shading parameters (rounded to float32
+// once, from products formed in double) and the world-space vertices.
+#include "frame.hpp"
+
+#include "shadeproof/model/errors.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <limits>
+
+namespace shadeproof::fast::detail {
+namespace {
+
+using model::Vec3;
+
+void store(float out[3], const Vec3& v) {
+  for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(v[c]);
+}
+
+SpecKind spec_kind(const model::Material& m) {
+  using model::SpecularModel;
+  if (m.specular.isZero()) return SpecKind::none;  // Ks = 0: the term is not computed
+  switch (m.specular_model) {
+    case SpecularModel::none: return SpecKind::none;
+    case SpecularModel::phong: return SpecKind::phong;
+    case SpecularModel::blinn: return SpecKind::blinn;
+    case SpecularModel::cook_torrance: break;
+  }
+  const bool ggx = m.cook_torrance.distribution == model::Distribution::ggx;
+  const bool exact = m.cook_torrance.fresnel == model::FresnelForm::exact;
+  if (ggx) return exact ? SpecKind::ct_ggx_exact : SpecKind::ct_ggx_schlick;
+  return exact ? SpecKind::ct_beckmann_exact : SpecKind::ct_beckmann_schlick;
+}
+
+DrawLight draw_light(const model::Light& light, const model::Material& m) {
+  DrawLight out;
+  out.directional = light.type == model::LightType::directional;
+  store(out.position, out.directional ? Vec3(-light.direction.normalized()) : light.position);
+  store(out.ambient, m.ambient.cwiseProduct(light.ambient));
+  store(out.diffuse, m.diffuse.cwiseProduct(light.diffuse));
+  store(out.specular, m.specular.cwiseProduct(light.specular));
+  const auto& att = light.attenuation;
+  if (!out.directional && att.form != model::AttenuationForm::none) {
+    out.attenuated = true;
+    const bool inverse_square = att.form == model::AttenuationForm::inverse_square;
+    out.k0 = inverse_square ? 0.0f : static_cast<float>(att.k0);
+    out.k1 = inverse_square ? 0.0f : static_cast<float>(att.k1);
+    out.k2 = inverse_square ? 1.0f : static_cast<float>(att.k2);
+    out.att_max = (att.clamp && !inverse_square) ? 1.0f
+                                                 : std::numeric_limits<float>::infinity();
+  }
+  return out;
+}
+
+DrawParams draw_params(const model::Scene& scene, const model::Material& m,
+                       const Vec3& forward) {
+  DrawParams p;
+  p.spec = scene.lights.empty() ? SpecKind::none : spec_kind(m);
+  p.local_viewer = scene.viewer == model::Viewer::local;
+  p.two_sided = scene.two_sided;
+  p.environment = scene.environment.kind == model::EnvironmentKind::sky &&
+                  (m.reflect > 0 || m.refract > 0);
+  store(p.base, m.emission + m.ambient.cwiseProduct(scene.global_ambient));
+  p.shininess = static_cast<float>(m.shininess);
+  p.roughness = static_cast<float>(m.cook_torrance.roughness);
+  store(p.f0, m.cook_torrance.f0);
+  for (int c = 0; c < 3; ++c) {
+    const double s = std::sqrt(m.cook_torrance.f0[c]);
+    p.eta[c] = static_cast<float>((1 + s) / (1 - s));
+  }
+  p.reflect = static_cast<float>(m.reflect);
+  p.refract = static_cast<float>(m.refract);
+  p.ior = static_cast<float>(m.ior);
+  store(p.eye, scene.camera.eye);
+  store(p.view_dir, -forward);
+  for (const auto& light : scene.lights) p.lights.push_back(draw_light(light, m));
+  const auto& env = scene.environment;
+  p.sky.present = env.kind == model::EnvironmentKind::sky;
+  store(p.sky.zenith, env.zenith);
+  store(p.sky.horizon, env.horizon);
+  store(p.sky.ground, env.ground);
+  store(p.sky.checker, env.checker);
+  p.sky.cells = env.checker_cells;
+  return p;
+}
+
+// Object → world: positions by the affine transform, normals by the inverse transpose of
+// its upper 3×3, renormalised.
+std::vector<Vec3> transformed_normals(const std::vector<Vec3>& normals, const model::Mat4& t) {
+  const Eigen::Matrix3d normal_matrix = t.topLeftCorner<3, 3>().inverse().transpose();
+  std::vector<Vec3> out;
+  out.reserve(normals.size());
+  for (const auto& n : normals) out.push_back((normal_matrix * n).normalized());
+  return out;
+}
+
+// The lecture's face normal n = (p1 − p0)×(p2 − p0)/|…| of a world-space triangle.
+Vec3 face_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  return (p1 - p0).cross(p2 - p0).normalized();
+}
+
+void world_vertices(Draw& draw) {
+  const model::Object& object = *draw.object;
+  const model::Mesh& mesh = object.mesh;
+  draw.positions.clear();
+  draw.positions.reserve(mesh.positions.size());
+  for (const auto& p : mesh.positions)
+    draw.positions.push_back((object.transform * p.homogeneous()).head<3>());
+  const auto& pos = draw.positions;
+
+  draw.vertices.clear();
+  if (draw.shading == model::Shading::flat) {
+    // Flat: lit once per triangle at p0 with the face normal.
+    for (const auto& t : mesh.triangles)
+      draw.vertices.push_back({pos[t[0]], face_normal(pos[t[0]], pos[t[1]], pos[t[2]])});
+    return;
+  }
+  if (object.normals == model::NormalSource::face) {
+    draw.per_corner = true;
+    for (const auto& t : mesh.triangles) {
+      const Vec3 n = face_normal(pos[t[0]], pos[t[1]], pos[t[2]]);
+      for (int c = 0; c < 3; ++c) draw.vertices.push_back({pos[t[c]], n});
+    }
+    return;
+  }
+  std::vector<Vec3> normals;
+  if (object.normals == model::NormalSource::file && !mesh.file_normals.empty())
+    normals = transformed_normals(mesh.file_normals, object.transform);
+  else if (object.normals == model::NormalSource::analytic && !mesh.analytic_normals.empty())
+    normals = transformed_normals(mesh.analytic_normals, object.transform);
+  else
+    normals = vertex_normals(pos, mesh, object.vertex_weighting);
+  for (std::size_t v = 0; v < pos.size(); ++v) draw.vertices.push_back({pos[v], normals[v]});
+}
+
+}  // namespace
+
+Frame prepare_frame(const model::Scene& scene, Mode mode) {
+  if (scene.trace)
+    throw model::NotExpressible(scene.path + ": the fast rasterizer cannot trace reflection "
+                                "or refraction (scene sets `trace`)");
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (scene.objects[i].kind == model::ObjectKind::sphere)
+      throw model::NotExpressible(scene.path + ": /objects/" + std::to_string(i) +
+                                  ": the fast rasterizer cannot draw an analytic sphere");
+  Frame f;
+  const auto& cam = scene.camera;
+  f.width = cam.width;
+  f.height = cam.height;
+  f.near_plane = static_cast<float>(cam.near_plane);
+  f.far_plane = static_cast<float>(cam.far_plane);
+  f.clip_near = cam.near_plane;
+  store(f.background, scene.background);
+  f.eye = cam.eye;
+  f.forward = (cam.target - cam.eye).normalized();
+  f.right = f.forward.cross(cam.up).normalized();
+  f.up = f.right.cross(f.forward);
+  f.tan_half_fov = std::tan(cam.fov_y_deg * (M_PI / 360.0));
+  f.aspect = static_cast<double>(cam.width) / cam.height;
+  f.accurate = mode == Mode::accurate;
+
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const model::Object& object = scene.objects[i];
+    Draw draw;
+    draw.object = &object;
+    draw.shading = object.shading;
+    draw.screen_interpolation = object.interpolation == model::Interpolation::screen;
+    draw.first_id = model::first_primitive_id(scene, i);
+    draw.params = draw_params(scene, scene.materials.at(object.material), f.forward);
+    draw.key = {draw.params.spec, draw.params.local_viewer, draw.params.environment,
+                f.accurate, false};
+    world_vertices(draw);
+    f.draws.push_back(std::move(draw));
+  }
+  return f;
+}
+
+const char* spec_kind_name(SpecKind kind) {
+  switch (kind) {
+    case SpecKind::none: return "diffuse";
+    case SpecKind::phong: return "phong";
+    case SpecKind::blinn: return "blinn";
+    case SpecKind::ct_beckmann_schlick: return "ct-beckmann-schlick";
+    case SpecKind::ct_beckmann_exact: return "ct-beckmann-exact";
+    case SpecKind::ct_ggx_schlick: return "ct-ggx-schlick";
+    case SpecKind::ct_ggx_exact: return "ct-ggx-exact";
+  }
+  return "?";
+}
+
+std::string kernel_name(const KernelKey& key) {
+  if (key.generic) return std::string("generic/") + (key.accurate ? "accurate" : "fast");
+  std::string name = spec_kind_name(key.spec);
+  name += key.local_viewer ? "/local" : "/infinite";
+  if (key.environment) name += "/env";
+  name += key.accurate ? "/accurate" : "/fast";
+  return name;
+}
+
+}  // namespace shadeproof::fast::detail

@@ -1,0 +1,353 @@
+// The fast path's formulas, one lecture term per function, on whole Highway vectors of
+// float32 lanes. kAccurate selects the stable formulation of DESIGN.md ("accurate" mode);
+// otherwise the cheaper one ("fast" mode). Each contract gives the domain and the bound in
+// ulp per result lane that the formula tests (fast/test_hooks.hpp) hold it to; "ulp" is of
+// the exact result of the same float inputs.
+//
+// Per-target include guard (Highway's skeleton): this file is compiled once per target.
+#if defined(SHADEPROOF_FAST_KERNELS_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SHADEPROOF_FAST_KERNELS_INL_H_
+#undef SHADEPROOF_FAST_KERNELS_INL_H_
+#else
+#define SHADEPROOF_FAST_KERNELS_INL_H_
+#endif
+
+#include "hwy/contrib/math/math-inl.h"
+#include "hwy/highway.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace shadeproof::fast::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <class D>
+using VF = hn::Vec<D>;
+
+template <class D>
+struct V3 {
+  VF<D> x, y, z;
+};
+
+template <class D>
+HWY_INLINE V3<D> Sub3(const V3<D>& a, const V3<D>& b) {
+  return {hn::Sub(a.x, b.x), hn::Sub(a.y, b.y), hn::Sub(a.z, b.z)};
+}
+template <class D>
+HWY_INLINE V3<D> Add3(const V3<D>& a, const V3<D>& b) {
+  return {hn::Add(a.x, b.x), hn::Add(a.y, b.y), hn::Add(a.z, b.z)};
+}
+template <class D>
+HWY_INLINE V3<D> Scale3(VF<D> s, const V3<D>& a) {
+  return {hn::Mul(s, a.x), hn::Mul(s, a.y), hn::Mul(s, a.z)};
+}
+template <class D>
+HWY_INLINE V3<D> Neg3(const V3<D>& a) {
+  return {hn::Neg(a.x), hn::Neg(a.y), hn::Neg(a.z)};
+}
+template <class D>
+HWY_INLINE V3<D> Select3(hn::Mask<D> m, const V3<D>& yes, const V3<D>& no) {
+  return {hn::IfThenElse(m, yes.x, no.x), hn::IfThenElse(m, yes.y, no.y),
+          hn::IfThenElse(m, yes.z, no.z)};
+}
+
+// a·b − c·d by Kahan's FMA algorithm: the rounding error of c·d is recovered exactly and
+// added back. Any finite inputs without overflow; max 1.5 ulp (Jeannerod, Louvet, Muller
+// 2013; pbrt-v4 DifferenceOfProducts).
+template <class D>
+HWY_INLINE VF<D> DifferenceOfProducts(VF<D> a, VF<D> b, VF<D> c, VF<D> d) {
+  const VF<D> cd = hn::Mul(c, d);
+  const VF<D> dop = hn::MulSub(a, b, cd);
+  const VF<D> err = hn::NegMulAdd(c, d, cd);
+  return hn::Add(dop, err);
+}
+
+// a·b = ax·bx + ay·by + az·bz by two FMAs. Finite inputs; relative error ≤ 3 ulp of
+// |a|·|b| (not of a·b: a dot product of nearly orthogonal vectors cancels).
+template <class D>
+HWY_INLINE VF<D> Dot(const V3<D>& a, const V3<D>& b) {
+  return hn::MulAdd(a.x, b.x, hn::MulAdd(a.y, b.y, hn::Mul(a.z, b.z)));
+}
+
+// a × b. Accurate: each component by DifferenceOfProducts (max 1.5 ulp); fast: one FMA
+// (unbounded relative error where the component cancels).
+template <bool kAccurate, class D>
+HWY_INLINE V3<D> Cross(const V3<D>& a, const V3<D>& b) {
+  if constexpr (kAccurate) {
+    return {DifferenceOfProducts<D>(a.y, b.z, a.z, b.y),
+            DifferenceOfProducts<D>(a.z, b.x, a.x, b.z),
+            DifferenceOfProducts<D>(a.x, b.y, a.y, b.x)};
+  } else {
+    return {hn::MulSub(a.y, b.z, hn::Mul(a.z, b.y)), hn::MulSub(a.z, b.x, hn::Mul(a.x, b.z)),
+            hn::MulSub(a.x, b.y, hn::Mul(a.y, b.x))};
+  }
+}
+
+// 1/√x. Accurate: correctly rounded sqrt, then a correctly rounded division (≤ 1 ulp).
+// Fast: the hardware estimate refined by one Newton step y ← y(3/2 − x·y²/2): ≤ 2 ulp where
+// the estimate has ≥ 12 bits (x86 targets); the scalar target divides. x > 0, finite.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> ReciprocalSqrt(D d, VF<D> x) {
+#if HWY_TARGET == HWY_SCALAR
+  return hn::Div(hn::Set(d, 1.0f), hn::Sqrt(x));
+#else
+  if constexpr (kAccurate) {
+    return hn::Div(hn::Set(d, 1.0f), hn::Sqrt(x));
+  } else {
+    const VF<D> y = hn::ApproximateReciprocalSqrt(x);
+    const VF<D> half_x = hn::Mul(hn::Set(d, 0.5f), x);
+    return hn::Mul(y, hn::NegMulAdd(hn::Mul(half_x, y), y, hn::Set(d, 1.5f)));
+  }
+#endif
+}
+
+// 1/x. Accurate: correctly rounded division (0.5 ulp). Fast: the estimate refined by one
+// Newton step r ← r(2 − x·r): ≤ 2 ulp on x86 targets; the scalar target divides.
+// x finite, nonzero, |x| < 2¹²⁶.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> Reciprocal(D d, VF<D> x) {
+#if HWY_TARGET == HWY_SCALAR
+  return hn::Div(hn::Set(d, 1.0f), x);
+#else
+  if constexpr (kAccurate) {
+    return hn::Div(hn::Set(d, 1.0f), x);
+  } else {
+    const VF<D> r = hn::ApproximateReciprocal(x);
+    return hn::Mul(r, hn::NegMulAdd(x, r, hn::Set(d, 2.0f)));
+  }
+#endif
+}
+
+// A power of two 2^−e with 2^e ≤ m < 2^(e+1), for m normal, positive, finite: the exponent
+// bits mirrored around the bias (exact).
+template <class D>
+HWY_INLINE VF<D> InversePowerOfTwo(D d, VF<D> m) {
+  const hn::RebindToSigned<D> di;
+  const auto exponent = hn::And(hn::BitCast(di, m), hn::Set(di, 0x7F800000));
+  return hn::BitCast(d, hn::Sub(hn::Set(di, 0x7F000000), exponent));
+}
+
+// v/|v|, and |v| in *length when asked. Accurate: v is first scaled by a power of two near
+// 1/max|vᵢ| (exact; no overflow or underflow in the squares for any finite normal input),
+// then each component divided by the correctly rounded length: ≤ 2.5 ulp per component of
+// the exact unit vector, for any finite v with a normal largest component. Fast: v times
+// ReciprocalSqrt<fast>(v·v): ≤ 4 ulp, for 2⁻⁶³ < |v| < 2⁶³. v = 0 gives 0 in both.
+template <bool kAccurate, class D>
+HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
+  const VF<D> zero = hn::Zero(d);
+  if constexpr (kAccurate) {
+    const VF<D> m = hn::Max(hn::Abs(v.x), hn::Max(hn::Abs(v.y), hn::Abs(v.z)));
+    const VF<D> s = InversePowerOfTwo(d, m);
+    const V3<D> w = Scale3<D>(s, v);
+    const VF<D> len = hn::Sqrt(Dot<D>(w, w));
+    const auto nonzero = hn::Gt(m, zero);
+    if (length != nullptr) *length = hn::Div(len, s);
+    return {hn::IfThenElseZero(nonzero, hn::Div(w.x, len)),
+            hn::IfThenElseZero(nonzero, hn::Div(w.y, len)),
+            hn::IfThenElseZero(nonzero, hn::Div(w.z, len))};
+  } else {
+    const VF<D> len2 = Dot<D>(v, v);
+    const auto nonzero = hn::Gt(len2, zero);
+    const VF<D> inv = hn::IfThenElseZero(nonzero, ReciprocalSqrt<false>(d, len2));
+    if (length != nullptr) *length = hn::Mul(len2, inv);
+    return Scale3<D>(inv, v);
+  }
+}
+
+// Lambert's diffuse factor max(N·L, 0). Exact given N·L.
+template <class D>
+HWY_INLINE VF<D> Lambert(D d, VF<D> NoL) {
+  return hn::Max(NoL, hn::Zero(d));
+}
+
+// (1 − δ)ⁿ for δ in [0, 1], n > 0 (a specular power written around 1, where it is
+// ill-conditioned in the cosine but not in δ). Accurate: exp(n·log1p(−δ)) with the product
+// n·log1p(−δ) kept as an unevaluated sum yh + yl (FMA two-product): ≤ 3 + 2|n·log1p(−δ)| ulp.
+// Fast: exp(n·log(1 − δ)): the rounding of 1 − δ is amplified n times.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, float n) {
+  const VF<D> vn = hn::Set(d, n);
+  const VF<D> one = hn::Set(d, 1.0f);
+  const auto positive = hn::Lt(delta, one);
+  // Lanes with δ ≥ 1 give 0; their argument is replaced by a harmless 0.
+  const VF<D> safe = hn::IfThenElseZero(positive, delta);
+  if constexpr (kAccurate) {
+    const VF<D> l = hn::Log1p(d, hn::Neg(safe));
+    const VF<D> yh = hn::Mul(vn, l);
+    const VF<D> yl = hn::MulSub(vn, l, yh);  // the exact rounding error of n·l
+    const VF<D> e = hn::Exp(d, yh);
+    return hn::IfThenElseZero(positive, hn::MulAdd(e, yl, e));
+  } else {
+    const VF<D> x = hn::Sub(one, safe);
+    return hn::IfThenElseZero(positive, hn::Exp(d, hn::Mul(vn, hn::Log(d, x))));
+  }
+}
+
+// Phong's specular factor max(R·V, 0)ⁿ. Accurate: from δ = 1 − R·V = |R − V|²/2 (exact
+// identity for unit R, V; no cancellation near the highlight, where a 1-ulp error in R·V
+// becomes ~n ulp); fast: from R·V. n = 0 gives 1 (0⁰ = 1). R, V unit.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, float n) {
+  if (n == 0.0f) return hn::Set(d, 1.0f);
+  VF<D> delta;
+  if constexpr (kAccurate) {
+    const V3<D> diff = Sub3<D>(R, V);
+    delta = hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff));
+  } else {
+    delta = hn::Sub(hn::Set(d, 1.0f), Dot<D>(R, V));
+  }
+  return PowOneMinus<kAccurate>(d, delta, n);
+}
+
+// Blinn's specular factor max(N·H, 0)ⁿ, with 1 − N·H = |N − H|²/2 in accurate mode (as in
+// PhongSpecular). N, H unit; n = 0 gives 1.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> BlinnSpecular(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH, float n) {
+  if (n == 0.0f) return hn::Set(d, 1.0f);
+  VF<D> delta;
+  if constexpr (kAccurate) {
+    const V3<D> diff = Sub3<D>(N, H);
+    delta = hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff));
+  } else {
+    delta = hn::Sub(hn::Set(d, 1.0f), NoH);
+  }
+  return PowOneMinus<kAccurate>(d, delta, n);
+}
+
+// sin²α = 1 − (N·H)². Accurate: |N × H|² (Lagrange's identity; no cancellation as α → 0),
+// ≤ 4 ulp; fast: 1 − (N·H)² by one FMA (absolute error ~1 ulp of 1).
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> SinSquared(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH) {
+  if constexpr (kAccurate) {
+    const V3<D> c = Cross<true, D>(N, H);
+    return Dot<D>(c, c);
+  } else {
+    return hn::NegMulAdd(NoH, NoH, hn::Set(d, 1.0f));
+  }
+}
+
+// Beckmann's distribution D = exp(−tan²α/m²)/(π m² cos⁴α), cos α = N·H, m the roughness in
+// (0, 1]. Accurate: in the log domain, exp(−tan²α/m² − 4 ln cos α)/(π m²), which stays
+// finite as cos α → 0 (the direct form is 0·∞ there): ≤ 4 + 2·tan²α/m² ulp. Fast: the direct
+// form. cos α ≤ 0 gives 0.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> BeckmannD(D d, VF<D> NoH, VF<D> sin2, float m) {
+  const VF<D> zero = hn::Zero(d);
+  const auto front = hn::Gt(NoH, zero);
+  const VF<D> c = hn::IfThenElse(front, NoH, hn::Set(d, 1.0f));
+  const VF<D> c2 = hn::Mul(c, c);
+  const float inv_m2 = 1.0f / (m * m);
+  const float inv_pi_m2 = static_cast<float>(1.0 / (3.14159265358979323846 * static_cast<double>(m) * static_cast<double>(m)));
+  const VF<D> tan2 = hn::Div(sin2, c2);
+  if constexpr (kAccurate) {
+    const VF<D> exponent = hn::MulAdd(hn::Set(d, -4.0f), hn::Log(d, c),
+                                      hn::Mul(hn::Set(d, -inv_m2), tan2));
+    return hn::IfThenElseZero(front, hn::Mul(hn::Exp(d, exponent), hn::Set(d, inv_pi_m2)));
+  } else {
+    const VF<D> e = hn::Exp(d, hn::Mul(hn::Set(d, -inv_m2), tan2));
+    return hn::IfThenElseZero(
+        front, hn::Mul(hn::Mul(e, hn::Set(d, inv_pi_m2)), Reciprocal<false>(d, hn::Mul(c2, c2))));
+  }
+}
+
+// GGX (Trowbridge–Reitz) distribution D = α²/(π((N·H)²(α² − 1) + 1)²), α = roughness in
+// (0, 1]. The bracket is written (N·H)²α² + sin²α (equal, with no cancellation as α → 0):
+// ≤ 6 ulp given sin²α. N·H ≤ 0 gives 0.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> GgxD(D d, VF<D> NoH, VF<D> sin2, float alpha) {
+  const float a2 = alpha * alpha;
+  const VF<D> bracket = hn::MulAdd(hn::Mul(NoH, NoH), hn::Set(d, a2), sin2);
+  const VF<D> denom = hn::Mul(bracket, bracket);
+  const float a2_over_pi = static_cast<float>(static_cast<double>(a2) / 3.14159265358979323846);
+  return hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)),
+                            hn::Mul(hn::Set(d, a2_over_pi), Reciprocal<kAccurate>(d, denom)));
+}
+
+// Cook–Torrance geometric attenuation G = min(1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H)).
+// Cosines in [0, 1], V·H > 0; ≤ 3 ulp (accurate), ≤ 4 ulp (fast).
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> CookTorranceG(D d, VF<D> NoH, VF<D> NoV, VF<D> NoL, VF<D> VoH) {
+  const VF<D> two_noh_over_voh =
+      hn::Mul(hn::Add(NoH, NoH), Reciprocal<kAccurate>(d, VoH));
+  return hn::Min(hn::Set(d, 1.0f), hn::Mul(two_noh_over_voh, hn::Min(NoV, NoL)));
+}
+
+// Schlick's Fresnel approximation F0 + (1 − F0)(1 − c)⁵, c = V·H in [0, 1], F0 in [0, 1]:
+// ≤ 3 ulp (1 − c is exact for c ≥ ½).
+template <class D>
+HWY_INLINE VF<D> FresnelSchlick(D d, VF<D> c, float f0) {
+  const VF<D> m = hn::Sub(hn::Set(d, 1.0f), c);
+  const VF<D> m2 = hn::Mul(m, m);
+  const VF<D> m5 = hn::Mul(hn::Mul(m2, m2), m);
+  return hn::MulAdd(hn::Set(d, 1.0f - f0), m5, hn::Set(d, f0));
+}
+
+// The exact Fresnel reflectance of an unpolarised dielectric,
+// F = ½((g − c)/(g + c))²(1 + ((c(g + c) − 1)/(c(g − c) + 1))²), g = √(η² − 1 + c²),
+// c = V·H in [0, 1], η ≥ 1 (so the radicand is ≥ c² ≥ 0; an FMA forms it): ≤ 8 ulp
+// (accurate), ≤ 10 ulp (fast) away from c = 0, where F → 1.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> FresnelExact(D d, VF<D> c, float eta) {
+  const VF<D> one = hn::Set(d, 1.0f);
+  const VF<D> g = hn::Sqrt(hn::MulAdd(c, c, hn::Set(d, eta * eta - 1.0f)));
+  const VF<D> gpc = hn::Add(g, c), gmc = hn::Sub(g, c);
+  const VF<D> a = hn::Mul(gmc, Reciprocal<kAccurate>(d, gpc));
+  const VF<D> b = hn::Mul(hn::MulSub(c, gpc, one), Reciprocal<kAccurate>(d, hn::MulAdd(c, gmc, one)));
+  return hn::Mul(hn::Mul(hn::Set(d, 0.5f), hn::Mul(a, a)), hn::MulAdd(b, b, one));
+}
+
+// Distance attenuation f_att(d) = min(1/(k0 + k1·d + k2·d²), max): the polynomial by Horner
+// with FMAs, `max` 1 for the lecture's clamped form and +∞ otherwise (1/d² is k = (0, 0, 1)).
+// d > 0, k ≥ 0 not all 0: ≤ 2.5 ulp (accurate), ≤ 3.5 ulp (fast).
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> Attenuation(D d, VF<D> dist, float k0, float k1, float k2, float max) {
+  const VF<D> poly = hn::MulAdd(hn::MulAdd(hn::Set(d, k2), dist, hn::Set(d, k1)), dist,
+                                hn::Set(d, k0));
+  return hn::Min(Reciprocal<kAccurate>(d, poly), hn::Set(d, max));
+}
+
+// The mirrored view vector R_v = 2(N·V)N − V (N, V unit): ≤ 2 ulp of |R_v| = 1 per component.
+template <class D>
+HWY_INLINE V3<D> ReflectView(const V3<D>& N, const V3<D>& V, VF<D> NoV) {
+  const VF<D> two_nov = hn::Add(NoV, NoV);
+  return {hn::MulSub(two_nov, N.x, V.x), hn::MulSub(two_nov, N.y, V.y),
+          hn::MulSub(two_nov, N.z, V.z)};
+}
+
+// Snell's refraction of V entering the surface, η = ior: cos θi = N·V,
+// k = 1 − (1 − cos²θi)/η² (the radicand by FMAs: 1 − cos²θi as one fused operation), total
+// internal reflection when k < 0 (T_v := R_v), else T_v = −V/η − (√k − cos θi/η)·N.
+// N, V unit, η > 0: ≤ 4 ulp of 1 per component away from the TIR boundary, where the
+// problem itself is ill-conditioned.
+template <class D>
+HWY_INLINE V3<D> RefractView(D d, const V3<D>& N, const V3<D>& V, VF<D> NoV, float eta) {
+  const VF<D> sin2_i = hn::NegMulAdd(NoV, NoV, hn::Set(d, 1.0f));
+  const float inv_eta = 1.0f / eta;
+  const float inv_eta2 = static_cast<float>(1.0 / (static_cast<double>(eta) * static_cast<double>(eta)));
+  const VF<D> k = hn::NegMulAdd(sin2_i, hn::Set(d, inv_eta2), hn::Set(d, 1.0f));
+  const auto tir = hn::Lt(k, hn::Zero(d));
+  const VF<D> cos_t = hn::Sqrt(hn::Max(k, hn::Zero(d)));
+  const VF<D> coef = hn::NegMulAdd(NoV, hn::Set(d, inv_eta), cos_t);  // √k − cos θi/η
+  const VF<D> ie = hn::Set(d, -inv_eta);
+  const V3<D> T = {hn::NegMulAdd(coef, N.x, hn::Mul(ie, V.x)),
+                   hn::NegMulAdd(coef, N.y, hn::Mul(ie, V.y)),
+                   hn::NegMulAdd(coef, N.z, hn::Mul(ie, V.z))};
+  return Select3<D>(tir, ReflectView<D>(N, V, NoV), T);
+}
+
+// atan2(y, x) in [−π, π] from Highway's Atan on min/max ≤ 1 and the octant: ≤ 4 ulp.
+// (0, 0) gives 0.
+template <class D>
+HWY_INLINE VF<D> Atan2(D d, VF<D> y, VF<D> x) {
+  const VF<D> ax = hn::Abs(x), ay = hn::Abs(y);
+  const VF<D> hi = hn::Max(ax, ay), lo = hn::Min(ax, ay);
+  const auto zero = hn::Eq(hi, hn::Zero(d));
+  const VF<D> t = hn::Div(lo, hn::IfThenElse(zero, hn::Set(d, 1.0f), hi));
+  VF<D> r = hn::Atan(d, t);
+  r = hn::IfThenElse(hn::Gt(ay, ax), hn::Sub(hn::Set(d, 1.57079632679489662f), r), r);
+  r = hn::IfThenElse(hn::Lt(x, hn::Zero(d)), hn::Sub(hn::Set(d, 3.14159265358979324f), r), r);
+  return hn::IfThenElse(hn::Lt(y, hn::Zero(d)), hn::Neg(r), r);
+}
+
+}  // namespace shadeproof::fast::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // include guard toggle

@@ -1,0 +1,207 @@
+// Rasterization of one tile in two passes over its bin (triangles in ascending id):
+//   1. visibility: exact integer row spans (span.hpp), then per vector of pixels the depth
+//      w = 1/Σ(b_i/w_i), the near/far test and the depth test (strictly nearer wins, so on
+//      equal depth the earlier, lower id stays);
+//   2. shading: only the pixels a triangle won; flat and Gouraud colours are interpolated
+//      here, Phong points are queued in SoA and shaded by whole vectors.
+#if defined(SHADEPROOF_FAST_RASTER_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SHADEPROOF_FAST_RASTER_INL_H_
+#undef SHADEPROOF_FAST_RASTER_INL_H_
+#else
+#define SHADEPROOF_FAST_RASTER_INL_H_
+#endif
+
+#include "shade-inl.h"
+#include "span.hpp"
+#include "tile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+HWY_BEFORE_NAMESPACE();
+namespace shadeproof::fast::HWY_NAMESPACE {
+
+using detail::kTileSize;
+using detail::Plane;
+using detail::TileScratch;
+using detail::Triangle;
+
+// f(x + k, y) for the lanes k = 0, 1, …, evaluated as f(x0, y) + ax·(x + k − x0) with x0
+// the tile's first column: the row's value at x0 in double (the constant may be large,
+// cancelling against ax·x + ay·y), then one float multiply and one add, never fused. The
+// result depends only on the pixel, not on the vector width or where a span starts, so
+// every target computes the same depth bit for bit (coverage must not depend on the target).
+template <class D>
+HWY_INLINE VF<D> PlaneAt(D d, const Plane& plane, int x, int y, int x0, VF<D> iota) {
+  const double base = plane.c + plane.ax * x0 + plane.ay * y;
+  const VF<D> offset = hn::Add(hn::Set(d, static_cast<float>(x - x0)), iota);
+  return hn::Add(hn::Mul(hn::Set(d, static_cast<float>(plane.ax)), offset),
+                 hn::Set(d, static_cast<float>(base)));
+}
+
+// The tile's pixel rectangle [x0, x1] × [y0, y1] and its buffers.
+struct TileRect {
+  int x0, y0, x1, y1;
+  std::size_t local(int x, int y) const {
+    return static_cast<std::size_t>(y - y0) * kTileSize + static_cast<std::size_t>(x - x0);
+  }
+};
+
+// Calls body(y, x, in_span_mask) for every vector of pixels of `tri` in the tile.
+template <class D, class Body>
+HWY_INLINE void ForEachSpanVector(D d, const Triangle& tri, const TileRect& r, Body&& body) {
+  const int N = static_cast<int>(hn::Lanes(d));
+  const int ya = std::max(tri.y0, r.y0), yb = std::min(tri.y1, r.y1);
+  const int xa = std::max(tri.x0, r.x0), xb = std::min(tri.x1, r.x1);
+  for (int y = ya; y <= yb; ++y) {
+    int lo, hi;
+    if (!detail::row_span(tri, y, xa, xb, lo, hi)) continue;
+    for (int x = lo; x <= hi; x += N)
+      body(y, x, hn::FirstN(d, static_cast<std::size_t>(hi - x + 1)));
+  }
+}
+
+inline void VisibilityPass(const detail::Frame& f, const std::vector<std::uint32_t>& bin,
+                           const TileRect& r, TileScratch& s) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  std::fill(s.depth, s.depth + detail::kTilePixels, std::numeric_limits<float>::infinity());
+  std::fill(s.id, s.id + detail::kTilePixels, 0u);
+  const auto iota = hn::Iota(d, 0.0f);
+  const auto one = hn::Set(d, 1.0f);
+  const auto near_plane = hn::Set(d, f.near_plane), far_plane = hn::Set(d, f.far_plane);
+  for (const std::uint32_t index : bin) {
+    const Triangle& tri = f.triangles[index];
+    const auto id = hn::Set(du, tri.id + 1);
+    ForEachSpanVector(d, tri, r, [&](int y, int x, auto in_span) {
+      // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
+      const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, r.x0, iota));
+      float* z = s.depth + r.local(x, y);
+      const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
+                             hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
+      hn::BlendedStore(w, m, d, z);
+      hn::BlendedStore(id, hn::RebindMask(du, m), du, s.id + r.local(x, y));
+    });
+  }
+}
+
+inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
+  if (s.queued == 0) return;
+  const hn::ScalableTag<float> d;
+  const std::size_t N = hn::Lanes(d);
+  const std::size_t n = (s.queued + N - 1) / N * N;
+  const float* in[6] = {s.queue_in[0], s.queue_in[1], s.queue_in[2],
+                        s.queue_in[3], s.queue_in[4], s.queue_in[5]};
+  float* out[3] = {s.queue_out[0], s.queue_out[1], s.queue_out[2]};
+  SelectKernel(draw.key)(draw.params, n, in, out);
+  for (std::size_t k = 0; k < s.queued; ++k) {
+    const auto pixel = static_cast<std::size_t>(s.queue_pixel[k]);
+    for (int c = 0; c < 3; ++c) s.rgb[c][pixel] = s.queue_out[c][k];
+  }
+  s.queued = 0;
+}
+
+inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>& bin,
+                        const TileRect& r, TileScratch& s) {
+  using D = hn::ScalableTag<float>;
+  const D d;
+  const hn::RebindToUnsigned<D> du;
+  const hn::RebindToSigned<D> di;
+  const std::size_t N = hn::Lanes(d);
+  const auto iota = hn::Iota(d, 0.0f);
+  const auto iota_i = hn::Iota(di, 0);
+  const auto one = hn::Set(d, 1.0f);
+  std::uint32_t queued_draw = 0;
+  for (const std::uint32_t index : bin) {
+    const Triangle& tri = f.triangles[index];
+    const detail::Draw& draw = f.draws[tri.draw];
+    if (s.queued > 0 && tri.draw != queued_draw) FlushQueue(f.draws[queued_draw], s);
+    queued_draw = tri.draw;
+    const float* a = f.attributes.data() + tri.attr;
+    const auto id = hn::Set(du, tri.id + 1);
+    ForEachSpanVector(d, tri, r, [&](int y, int x, auto in_span) {
+      const std::size_t pixel = r.local(x, y);
+      const auto m = hn::And(in_span,
+                             hn::RebindMask(d, hn::Eq(hn::LoadU(du, s.id + pixel), id)));
+      if (hn::AllFalse(d, m)) return;
+      // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
+      VF<D> b[3];
+      if (draw.screen_interpolation) {
+        for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, tri.b[i], x, y, r.x0, iota);
+      } else {
+        const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, r.x0, iota));
+        for (int i = 0; i < 3; ++i) b[i] = hn::Mul(PlaneAt(d, tri.q[i], x, y, r.x0, iota), w);
+      }
+      auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
+        return hn::MulAdd(b[0], hn::Set(d, v[0]),
+                          hn::MulAdd(b[1], hn::Set(d, v[stride]),
+                                     hn::Mul(b[2], hn::Set(d, v[2 * stride]))));
+      };
+      switch (draw.shading) {
+        case model::Shading::flat:
+          for (int c = 0; c < 3; ++c) hn::BlendedStore(hn::Set(d, a[c]), m, d, s.rgb[c] + pixel);
+          return;
+        case model::Shading::gouraud:
+          for (int c = 0; c < 3; ++c) hn::BlendedStore(lerp(a + c, 3), m, d, s.rgb[c] + pixel);
+          return;
+        case model::Shading::phong: {
+          std::size_t count = 0;
+          for (int k = 0; k < 6; ++k)
+            count = hn::CompressStore(lerp(a + (k / 3) * 9 + k % 3, 3), m, d,
+                                      s.queue_in[k] + s.queued);
+          hn::CompressStore(hn::Add(iota_i, hn::Set(di, static_cast<std::int32_t>(pixel))),
+                            hn::RebindMask(di, m), di, s.queue_pixel + s.queued);
+          s.queued += count;
+          if (s.queued + N > detail::kQueueSize) FlushQueue(draw, s);
+          return;
+        }
+      }
+    });
+  }
+  if (s.queued > 0) FlushQueue(f.draws[queued_draw], s);
+}
+
+// Copies the tile into the image: colour where covered, the background elsewhere.
+inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScratch& s,
+                      model::Image& image, detail::TileCounts& counts) {
+  for (int y = r.y0; y <= r.y1; ++y) {
+    for (int x = r.x0; x <= r.x1; ++x) {
+      const std::size_t i = r.local(x, y), o = image.index(x, y);
+      const std::uint32_t id = s.id[i];
+      if (id == 0) {
+        image.r[o] = f.background[0];
+        image.g[o] = f.background[1];
+        image.b[o] = f.background[2];
+        continue;  // coverage 0, id 0 and depth +inf are the Image's defaults
+      }
+      image.r[o] = s.rgb[0][i];
+      image.g[o] = s.rgb[1][i];
+      image.b[o] = s.rgb[2][i];
+      image.coverage[o] = 1.0f;
+      image.id[o] = id;
+      image.depth[o] = s.depth[i];
+      ++counts.covered;
+      if (!(std::isfinite(s.rgb[0][i]) && std::isfinite(s.rgb[1][i]) &&
+            std::isfinite(s.rgb[2][i])))
+        ++counts.nonfinite;
+    }
+  }
+}
+
+inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::Image& image,
+                       detail::TileCounts& counts) {
+  const int tx = tile % f.tiles_x, ty = tile / f.tiles_x;
+  const TileRect r = {tx * kTileSize, ty * kTileSize,
+                      std::min(f.width, (tx + 1) * kTileSize) - 1,
+                      std::min(f.height, (ty + 1) * kTileSize) - 1};
+  const auto& bin = f.bins[static_cast<std::size_t>(tile)];
+  VisibilityPass(f, bin, r, s);
+  ShadingPass(f, bin, r, s);
+  StoreTile(f, r, s, image, counts);
+}
+
+}  // namespace shadeproof::fast::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // include guard toggle

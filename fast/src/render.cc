@@ -1,0 +1,166 @@
+// The fast path's per-target code, following Highway's skeleton: this file is compiled once
+// per target by foreach_target.h; each target fills a Backend (backend.hpp) and the HWY_ONCE
+// part dispatches to the best one, or to the one asked for.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "render.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "hwy/highway.h"
+#include "backend.hpp"
+#include "raster-inl.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <memory>
+
+HWY_BEFORE_NAMESPACE();
+namespace shadeproof::fast::HWY_NAMESPACE {
+
+// Lights every flat face (at p0, face normal) and Gouraud vertex of the frame, SIMD over the
+// vertices, with the draw's own kernel.
+void LightVertices(detail::Frame& f) {
+  const hn::ScalableTag<float> d;
+  const std::size_t N = hn::Lanes(d);
+  for (detail::Draw& draw : f.draws) {
+    if (draw.shading == model::Shading::phong) continue;
+    const std::size_t n = draw.vertices.size();
+    const std::size_t padded = (n + N - 1) / N * N;
+    std::vector<float> soa(9 * padded, 0.0f);
+    for (std::size_t v = 0; v < n; ++v)
+      for (int k = 0; k < 3; ++k) {
+        soa[k * padded + v] = static_cast<float>(draw.vertices[v].p[k]);
+        soa[(3 + k) * padded + v] = static_cast<float>(draw.vertices[v].n[k]);
+      }
+    const float* in[6];
+    float* out[3];
+    for (int k = 0; k < 6; ++k) in[k] = soa.data() + k * padded;
+    for (int k = 0; k < 3; ++k) out[k] = soa.data() + (6 + k) * padded;
+    SelectKernel(draw.key)(draw.params, padded, in, out);
+    draw.vertex_colors.resize(n);
+    for (std::size_t v = 0; v < n; ++v)
+      draw.vertex_colors[v] = {out[0][v], out[1][v], out[2][v]};
+  }
+}
+
+// Tiles in parallel; each tile's pixels depend only on its bin, so the image is identical
+// for any thread count.
+void RenderTiles(const detail::Frame& f, model::Image& image, int threads,
+                 detail::TileCounts* counts) {
+  const int tiles = f.tiles_x * f.tiles_y;
+  std::vector<detail::TileCounts> per_tile(static_cast<std::size_t>(tiles));
+  tbb::enumerable_thread_specific<std::unique_ptr<detail::TileScratch>> scratch(
+      [] { return std::make_unique<detail::TileScratch>(); });
+  auto run = [&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
+      detail::TileScratch& s = *scratch.local();
+      for (int t = r.begin(); t != r.end(); ++t)
+        RenderTile(f, t, s, image, per_tile[static_cast<std::size_t>(t)]);
+    });
+  };
+  if (threads > 0) {
+    tbb::task_arena arena(threads);
+    arena.execute(run);
+  } else {
+    run();
+  }
+  for (const auto& c : per_tile) {
+    counts->covered += c.covered;
+    counts->nonfinite += c.nonfinite;
+  }
+}
+
+void ShadePointsWith(const detail::KernelKey& key, const detail::DrawParams& params,
+                     std::size_t n, const float* const* in, float* const* out) {
+  SelectKernel(key)(params, n, in, out);
+}
+
+// A loop of independent FMAs on 8 vectors (enough to cover the FMA latency): 2 flops per
+// lane per FMA. Returns a lane sum so the loop is not optimised away.
+double FmaPeakLoop(std::size_t iterations) {
+  const hn::ScalableTag<float> d;
+  VF<decltype(d)> acc[8];
+  for (int k = 0; k < 8; ++k) acc[k] = hn::Set(d, 1.0f + 0.01f * static_cast<float>(k));
+  const auto a = hn::Set(d, 0.999999f), b = hn::Set(d, 1e-7f);
+  for (std::size_t i = 0; i < iterations; ++i)
+    for (auto& v : acc) v = hn::MulAdd(v, a, b);
+  auto sum = acc[0];
+  for (int k = 1; k < 8; ++k) sum = hn::Add(sum, acc[k]);
+  return static_cast<double>(hn::GetLane(sum));
+}
+
+const detail::Backend* GetBackend() {
+  static const detail::Backend backend = {
+      hwy::TargetName(HWY_TARGET), &LightVertices, &RenderTiles, &ShadePointsWith,
+      hn::Lanes(hn::ScalableTag<float>()), &FmaPeakLoop};
+  return &backend;
+}
+
+}  // namespace shadeproof::fast::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include <mutex>
+#include <vector>
+
+namespace shadeproof::fast {
+HWY_EXPORT(GetBackend);
+
+namespace detail {
+namespace {
+
+Target to_target(std::int64_t hwy_target) {
+  switch (hwy_target) {
+    case HWY_AVX3: return Target::avx3;
+    case HWY_AVX2: return Target::avx2;
+    case HWY_SSE4: return Target::sse4;
+    case HWY_SSSE3: return Target::ssse3;
+    default: return Target::scalar;
+  }
+}
+
+struct Entry {
+  Target target;
+  const Backend* backend;
+};
+
+// One backend per compiled target this CPU supports, best first: found once by forcing each
+// target in turn, then the caller's forcing (if any) is put back.
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = [] {
+    std::vector<Entry> out;
+    const std::int64_t saved = hwy::SupportedTargets();
+    for (const std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
+      if (t == HWY_EMU128 && !out.empty() && out.back().target == Target::scalar) continue;
+      hwy::SetSupportedTargetsForTest(t);
+      out.push_back({to_target(t), HWY_DYNAMIC_DISPATCH(GetBackend)()});
+    }
+    hwy::SetSupportedTargetsForTest(saved);
+    return out;
+  }();
+  return table;
+}
+
+}  // namespace
+
+const Backend& dispatched_backend() { return *HWY_DYNAMIC_DISPATCH(GetBackend)(); }
+
+const Backend* backend_for(Target target) {
+  if (target == Target::automatic) return &dispatched_backend();
+  for (const Entry& e : entries())
+    if (e.target == target) return e.backend;
+  return nullptr;
+}
+
+}  // namespace detail
+
+std::vector<Target> supported_targets() {
+  std::vector<Target> out;
+  for (const auto& e : detail::entries()) out.push_back(e.target);
+  return out;
+}
+
+}  // namespace shadeproof::fast
+#endif  // HWY_ONCE

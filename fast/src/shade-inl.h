@@ -1,0 +1,247 @@
+// The shading kernel: the lighting equation on whole vectors of surface points in SoA,
+//   I = E + Ka⊗Ia + Σᵢ f_att(dᵢ)·{Ka⊗Ia,ᵢ + Kd⊗Id,ᵢ·max(N·L, 0) + Ks⊗Is,ᵢ·spec}
+//       + reflect·env(R_v) + refract·env(T_v),
+// as a template over the features a draw uses, so that a term no draw needs is not compiled
+// into its kernel. Light-uniform choices (point or directional, attenuated or not, n = 0)
+// are branches on scalars, taken once per vector for all lanes.
+#if defined(SHADEPROOF_FAST_SHADE_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SHADEPROOF_FAST_SHADE_INL_H_
+#undef SHADEPROOF_FAST_SHADE_INL_H_
+#else
+#define SHADEPROOF_FAST_SHADE_INL_H_
+#endif
+
+#include "frame.hpp"
+#include "kernels-inl.h"
+
+#include <cmath>
+
+HWY_BEFORE_NAMESPACE();
+namespace shadeproof::fast::HWY_NAMESPACE {
+
+using detail::DrawLight;
+using detail::DrawParams;
+using detail::KernelKey;
+using detail::kSpecKinds;
+using detail::Sky;
+using detail::SpecKind;
+
+// The `sky` environment (docs/conventions.md), d unit: y ≥ 0 gives
+// horizon + (zenith − horizon)·y; y < 0 the ground or the checker colour by the parity of
+// floor(n·φ/π) + floor(n·θ/π), φ = atan2(d.z, d.x), θ = acos(d.y). Cell boundaries are where
+// the float result may pick the other cell (the problem is discontinuous there).
+template <class D>
+HWY_INLINE V3<D> SkyColour(D d, const Sky& sky, const V3<D>& dir) {
+  const VF<D> y = dir.y;
+  const auto upper = hn::Ge(y, hn::Zero(d));
+  auto lerp = [&](int c) {
+    return hn::MulAdd(hn::Set(d, sky.zenith[c] - sky.horizon[c]), y, hn::Set(d, sky.horizon[c]));
+  };
+  V3<D> out = {lerp(0), lerp(1), lerp(2)};
+  if (hn::AllTrue(d, upper)) return out;
+  const auto lower = hn::Not(upper);
+  auto checker = hn::And(lower, hn::Lt(y, y));  // none, unless the cells say odd below
+  if (sky.cells > 0) {
+    const float cells_over_pi = static_cast<float>(sky.cells / 3.14159265358979323846);
+    const VF<D> phi = Atan2(d, dir.z, dir.x);
+    const VF<D> theta = hn::Acos(d, hn::Max(hn::Min(y, hn::Set(d, 1.0f)), hn::Set(d, -1.0f)));
+    const hn::RebindToSigned<D> di;
+    const auto i = hn::Add(hn::ConvertTo(di, hn::Floor(hn::Mul(hn::Set(d, cells_over_pi), phi))),
+                           hn::ConvertTo(di, hn::Floor(hn::Mul(hn::Set(d, cells_over_pi), theta))));
+    const auto odd = hn::RebindMask(d, hn::Eq(hn::And(i, hn::Set(di, 1)), hn::Set(di, 1)));
+    checker = hn::And(lower, odd);
+  }
+  const auto ground = hn::AndNot(checker, lower);
+  out.x = hn::IfThenElse(ground, hn::Set(d, sky.ground[0]), out.x);
+  out.y = hn::IfThenElse(ground, hn::Set(d, sky.ground[1]), out.y);
+  out.z = hn::IfThenElse(ground, hn::Set(d, sky.ground[2]), out.z);
+  out.x = hn::IfThenElse(checker, hn::Set(d, sky.checker[0]), out.x);
+  out.y = hn::IfThenElse(checker, hn::Set(d, sky.checker[1]), out.y);
+  out.z = hn::IfThenElse(checker, hn::Set(d, sky.checker[2]), out.z);
+  return out;
+}
+
+// Cook–Torrance's specular factor D·G·F/(4(N·L)(N·V))·(N·L) = D·G·F/(4 N·V), per channel.
+template <SpecKind kSpec, bool kAccurate, class D>
+HWY_INLINE V3<D> CookTorranceSpecular(D d, const DrawParams& p, const V3<D>& N, const V3<D>& H,
+                                      VF<D> NoH, VF<D> NoV, VF<D> NoL, VF<D> VoH) {
+  const VF<D> sin2 = SinSquared<kAccurate>(d, N, H, NoH);
+  constexpr bool kGgx = kSpec == SpecKind::ct_ggx_schlick || kSpec == SpecKind::ct_ggx_exact;
+  constexpr bool kExact = kSpec == SpecKind::ct_beckmann_exact || kSpec == SpecKind::ct_ggx_exact;
+  const VF<D> D_ = kGgx ? GgxD<kAccurate>(d, NoH, sin2, p.roughness)
+                        : BeckmannD<kAccurate>(d, NoH, sin2, p.roughness);
+  const VF<D> G = CookTorranceG<kAccurate>(d, NoH, NoV, NoL, VoH);
+  const VF<D> dg = hn::Mul(hn::Mul(D_, G), Reciprocal<kAccurate>(d, hn::Mul(hn::Set(d, 4.0f), NoV)));
+  V3<D> F;
+  if constexpr (kExact) {
+    F = {FresnelExact<kAccurate>(d, VoH, p.eta[0]), FresnelExact<kAccurate>(d, VoH, p.eta[1]),
+         FresnelExact<kAccurate>(d, VoH, p.eta[2])};
+  } else {
+    F = {FresnelSchlick(d, VoH, p.f0[0]), FresnelSchlick(d, VoH, p.f0[1]),
+         FresnelSchlick(d, VoH, p.f0[2])};
+  }
+  return Scale3<D>(dg, F);
+}
+
+// The specular factor of one light at the lanes' points (zero where N·L ≤ 0 is applied by
+// the caller), per channel (Phong and Blinn give the same value in each).
+template <SpecKind kSpec, bool kAccurate, class D>
+HWY_INLINE V3<D> Specular(D d, const DrawParams& p, const V3<D>& N, const V3<D>& L,
+                          const V3<D>& V, VF<D> NoL, VF<D> NoV) {
+  if constexpr (kSpec == SpecKind::phong) {
+    const V3<D> R = {hn::MulSub(hn::Add(NoL, NoL), N.x, L.x),
+                     hn::MulSub(hn::Add(NoL, NoL), N.y, L.y),
+                     hn::MulSub(hn::Add(NoL, NoL), N.z, L.z)};  // R = 2(N·L)N − L
+    const VF<D> s = PhongSpecular<kAccurate>(d, R, V, p.shininess);
+    return {s, s, s};
+  } else {
+    const V3<D> H = Normalize<kAccurate>(d, Add3<D>(L, V));
+    const VF<D> NoH = Dot<D>(N, H);
+    if constexpr (kSpec == SpecKind::blinn) {
+      const VF<D> s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)),
+                                         BlinnSpecular<kAccurate>(d, N, H, NoH, p.shininess));
+      return {s, s, s};
+    } else {
+      const VF<D> VoH = Dot<D>(V, H);
+      const V3<D> s = CookTorranceSpecular<kSpec, kAccurate>(d, p, N, H, NoH, NoV, NoL, VoH);
+      const auto front = hn::Gt(NoV, hn::Zero(d));
+      return {hn::IfThenElseZero(front, s.x), hn::IfThenElseZero(front, s.y),
+              hn::IfThenElseZero(front, s.z)};
+    }
+  }
+}
+
+// The generic kernel's specular: the model chosen per draw at run time.
+template <bool kAccurate, class D>
+HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, const V3<D>& L,
+                                  const V3<D>& V, VF<D> NoL, VF<D> NoV) {
+  switch (p.spec) {
+    case SpecKind::none: break;
+    case SpecKind::phong: return Specular<SpecKind::phong, kAccurate>(d, p, N, L, V, NoL, NoV);
+    case SpecKind::blinn: return Specular<SpecKind::blinn, kAccurate>(d, p, N, L, V, NoL, NoV);
+    case SpecKind::ct_beckmann_schlick:
+      return Specular<SpecKind::ct_beckmann_schlick, kAccurate>(d, p, N, L, V, NoL, NoV);
+    case SpecKind::ct_beckmann_exact:
+      return Specular<SpecKind::ct_beckmann_exact, kAccurate>(d, p, N, L, V, NoL, NoV);
+    case SpecKind::ct_ggx_schlick:
+      return Specular<SpecKind::ct_ggx_schlick, kAccurate>(d, p, N, L, V, NoL, NoV);
+    case SpecKind::ct_ggx_exact:
+      return Specular<SpecKind::ct_ggx_exact, kAccurate>(d, p, N, L, V, NoL, NoV);
+  }
+  return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
+}
+
+// Shades n points (n a multiple of the vector length): in = {Px, Py, Pz, Nx, Ny, Nz} (world
+// space, N not necessarily unit), out = {R, G, B}.
+template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric>
+HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* const* in,
+                              float* const* out) {
+  using D = hn::ScalableTag<float>;
+  const D d;
+  const std::size_t N = hn::Lanes(d);
+  const VF<D> zero = hn::Zero(d);
+  for (std::size_t i = 0; i < n; i += N) {
+    const V3<D> P = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
+    V3<D> Nrm = Normalize<kAccurate>(
+        d, V3<D>{hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)});
+    V3<D> V;
+    const V3<D> eye = {hn::Set(d, p.eye[0]), hn::Set(d, p.eye[1]), hn::Set(d, p.eye[2])};
+    const V3<D> view_dir = {hn::Set(d, p.view_dir[0]), hn::Set(d, p.view_dir[1]),
+                            hn::Set(d, p.view_dir[2])};
+    if constexpr (kGeneric) {
+      const V3<D> local = Normalize<kAccurate>(d, Sub3<D>(eye, P));
+      V = p.local_viewer ? local : view_dir;
+    } else if constexpr (kLocalViewer) {
+      V = Normalize<kAccurate>(d, Sub3<D>(eye, P));
+    } else {
+      V = view_dir;
+    }
+    VF<D> NoV = Dot<D>(Nrm, V);
+    if (kGeneric || p.two_sided) {  // two_sided: N ← −N where N·V < 0
+      const auto back = hn::Lt(NoV, zero);
+      Nrm = Select3<D>(back, Neg3<D>(Nrm), Nrm);
+      NoV = hn::Abs(NoV);
+    }
+    V3<D> I = {hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])};
+    for (const DrawLight& light : p.lights) {
+      V3<D> L;
+      VF<D> att = hn::Set(d, 1.0f);
+      if (light.directional) {
+        L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
+             hn::Set(d, light.position[2])};
+      } else {
+        const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
+                         hn::Set(d, light.position[2])};
+        VF<D> dist;
+        L = Normalize<kAccurate>(d, Sub3<D>(S, P), &dist);
+        if (kGeneric || light.attenuated) {
+          const bool on = light.attenuated;
+          att = Attenuation<kAccurate>(d, dist, on ? light.k0 : 1.0f, on ? light.k1 : 0.0f,
+                                       on ? light.k2 : 0.0f, on ? light.att_max : 1.0f);
+        }
+      }
+      const VF<D> NoL = Dot<D>(Nrm, L);
+      const VF<D> diffuse = Lambert(d, NoL);
+      V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
+                    hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
+                    hn::MulAdd(hn::Set(d, light.diffuse[2]), diffuse, hn::Set(d, light.ambient[2]))};
+      if constexpr (kGeneric || kSpec != SpecKind::none) {
+        const V3<D> s = kGeneric ? SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV)
+                                 : Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+        const auto lit = hn::Gt(NoL, zero);  // spec = 0 where N·L ≤ 0
+        term.x = hn::MulAdd(hn::Set(d, light.specular[0]), hn::IfThenElseZero(lit, s.x), term.x);
+        term.y = hn::MulAdd(hn::Set(d, light.specular[1]), hn::IfThenElseZero(lit, s.y), term.y);
+        term.z = hn::MulAdd(hn::Set(d, light.specular[2]), hn::IfThenElseZero(lit, s.z), term.z);
+      }
+      I = {hn::MulAdd(att, term.x, I.x), hn::MulAdd(att, term.y, I.y),
+           hn::MulAdd(att, term.z, I.z)};
+    }
+    if constexpr (kGeneric || kEnvironment) {
+      if (p.sky.present && p.reflect > 0) {
+        const V3<D> R = Normalize<kAccurate>(d, ReflectView<D>(Nrm, V, NoV));
+        const V3<D> e = SkyColour(d, p.sky, R);
+        const VF<D> k = hn::Set(d, p.reflect);
+        I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
+      }
+      if (p.sky.present && p.refract > 0) {
+        const V3<D> T = Normalize<kAccurate>(d, RefractView(d, Nrm, V, NoV, p.ior));
+        const V3<D> e = SkyColour(d, p.sky, T);
+        const VF<D> k = hn::Set(d, p.refract);
+        I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
+      }
+    }
+    hn::StoreU(I.x, d, out[0] + i);
+    hn::StoreU(I.y, d, out[1] + i);
+    hn::StoreU(I.z, d, out[2] + i);
+  }
+}
+
+using ShadeFn = void (*)(const DrawParams&, std::size_t, const float* const*, float* const*);
+
+// The kernels instantiated ahead of time, one per feature set: index
+// ((spec·2 + local viewer)·2 + environment)·2 + accurate; the generic kernels follow.
+template <int kIndex>
+constexpr ShadeFn KernelAt() {
+  constexpr auto spec = static_cast<SpecKind>(kIndex / 8);
+  return &ShadePoints<spec, (kIndex / 4) % 2 == 1, (kIndex / 2) % 2 == 1, kIndex % 2 == 1,
+                      false>;
+}
+template <int... kIndices>
+constexpr auto KernelTable(std::integer_sequence<int, kIndices...>) {
+  return std::array<ShadeFn, sizeof...(kIndices) + 2>{
+      KernelAt<kIndices>()..., &ShadePoints<SpecKind::none, true, true, false, true>,
+      &ShadePoints<SpecKind::none, true, true, true, true>};
+}
+
+inline ShadeFn SelectKernel(const KernelKey& key) {
+  static constexpr auto table = KernelTable(std::make_integer_sequence<int, kSpecKinds * 8>());
+  if (key.generic) return table[kSpecKinds * 8 + (key.accurate ? 1 : 0)];
+  const int index = ((static_cast<int>(key.spec) * 2 + (key.local_viewer ? 1 : 0)) * 2 +
+                     (key.environment ? 1 : 0)) * 2 + (key.accurate ? 1 : 0);
+  return table[static_cast<std::size_t>(index)];
+}
+
+}  // namespace shadeproof::fast::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // include guard toggle

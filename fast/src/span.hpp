@@ -1,0 +1,46 @@
+// The exact pixel span of a set-up triangle on one pixel row, from the snapped integers.
+// Plain C++: 64-bit integer arithmetic, no rounding anywhere, so coverage is exact.
+#pragma once
+
+#include "frame.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace shadeproof::fast::detail {
+
+// ⌊a/b⌋ for b > 0.
+inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  const std::int64_t q = a / b;
+  return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+// The pixels x in [lo, hi] of row y whose centre P = (256x + 128, 256y + 128) is inside:
+// for every edge (i → j), E_ij(P) < 0, or E_ij(P) = 0 on a top-left edge. On a row,
+// E(x) = K − 256·dY·x with K = dX(Py − Yi) − dY(128 − Xi), and the test E ≤ t (t = 0 on a
+// top-left edge, −1 otherwise) bounds x from one side: x ≥ ⌈(K − t)/(256 dY)⌉ for dY > 0,
+// x ≤ ⌊(t − K)/(−256 dY)⌋ for dY < 0, all or nothing for dY = 0. Returns false when empty.
+inline bool row_span(const Triangle& tri, int y, int x_min, int x_max, int& lo, int& hi) {
+  std::int64_t l = x_min, h = x_max;
+  const std::int64_t py = 256 * static_cast<std::int64_t>(y) + 128;
+  for (int e = 0; e < 3; ++e) {
+    const int i = e, j = e == 2 ? 0 : e + 1;
+    const std::int64_t dX = std::int64_t{tri.X[j]} - tri.X[i];
+    const std::int64_t dY = std::int64_t{tri.Y[j]} - tri.Y[i];
+    const std::int64_t t = (tri.top_left >> e) & 1 ? 0 : -1;
+    const std::int64_t K = dX * (py - tri.Y[i]) - dY * (128 - std::int64_t{tri.X[i]});
+    if (dY == 0) {
+      if (K > t) return false;
+    } else if (dY > 0) {
+      l = std::max(l, -floor_div(t - K, 256 * dY));  // ⌈(K − t)/(256 dY)⌉
+    } else {
+      h = std::min(h, floor_div(t - K, -256 * dY));
+    }
+    if (l > h) return false;
+  }
+  lo = static_cast<int>(l);
+  hi = static_cast<int>(h);
+  return true;
+}
+
+}  // namespace shadeproof::fast::detail

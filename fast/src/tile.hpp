@@ -1,0 +1,39 @@
+// Per-thread scratch of one tile: depth and id buffers (pass 1), colour (pass 2), and the
+// queue of surface points waiting for the per-pixel shading kernel. Plain data.
+#pragma once
+
+#include "frame.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace shadeproof::fast::detail {
+
+inline constexpr std::size_t kTilePixels = kTileSize * kTileSize;
+inline constexpr std::size_t kPad = 64;         // ≥ the widest vector: loads past a row end
+inline constexpr std::size_t kQueueSize = 1024;  // points shaded per kernel call (at most)
+
+struct alignas(64) TileScratch {
+  float depth[kTilePixels + kPad];
+  std::uint32_t id[kTilePixels + kPad];  // primitive id + 1, 0 = none
+  float rgb[3][kTilePixels + kPad];
+  float queue_in[6][kQueueSize + kPad];  // P, N of the queued points
+  float queue_out[3][kQueueSize + kPad];
+  std::int32_t queue_pixel[kQueueSize + kPad];
+  std::size_t queued = 0;
+
+  TileScratch() {
+    for (auto& row : queue_in)
+      for (float& v : row) v = 0.0f;
+    for (auto& row : queue_out)
+      for (float& v : row) v = 0.0f;
+    for (auto& v : queue_pixel) v = 0;
+  }
+};
+
+struct TileCounts {
+  std::uint64_t covered = 0;
+  std::uint64_t nonfinite = 0;
+};
+
+}  // namespace shadeproof::fast::detail
