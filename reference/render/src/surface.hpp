@@ -51,26 +51,41 @@ class SurfaceShader {
                                          w.positions[tri[1]], w.positions[tri[2]]);
     switch (obj.shading) {
       case model::Shading::flat: {
-        const Vec3<S>& p0 = w.positions[tri[0]];
-        const Vec3<S> V = view_at(p0, sight);
-        const Vec3<S> N = facing(face, V, sight);
-        out.color = lit(m, p0, N, V, sight);
+        Corners* cached = cached_corners(object, local, back, sight);
+        if (cached != nullptr && cached->ready) {
+          out.color = cached->I[0];
+        } else {
+          const Vec3<S>& p0 = w.positions[tri[0]];
+          const Vec3<S> V = view_at(p0, sight);
+          const Vec3<S> N = facing(face, V, sight);
+          out.color = lit(m, p0, N, V, sight);
+          if (cached != nullptr) {
+            cached->I[0] = out.color;
+            cached->ready = true;
+          }
+        }
         out.N = facing(face, view_at(out.P, sight), sight);
         break;
       }
       case model::Shading::gouraud: {
-        std::array<Vec3<S>, 3> I;
-        for (int k = 0; k < 3; ++k) {
-          const Vec3<S>& pk = w.positions[tri[k]];
-          const Vec3<S> V = view_at(pk, sight);
-          Vec3<S> N = corner_normal(w, tri, local, k);
-          if (sight.ray) {
-            if (back) N = -N;
-          } else {
-            N = two_sided_normal(sc_, N, V);
+        Corners* cached = cached_corners(object, local, back, sight);
+        Corners fresh;
+        Corners& corners = cached != nullptr ? *cached : fresh;
+        if (!corners.ready) {
+          for (int k = 0; k < 3; ++k) {
+            const Vec3<S>& pk = w.positions[tri[k]];
+            const Vec3<S> V = view_at(pk, sight);
+            Vec3<S> N = corner_normal(w, tri, local, k);
+            if (sight.ray) {
+              if (back) N = -N;
+            } else {
+              N = two_sided_normal(sc_, N, V);
+            }
+            corners.I[k] = lit(m, pk, N, V, sight);
           }
-          I[k] = lit(m, pk, N, V, sight);
+          corners.ready = true;
         }
+        const std::array<Vec3<S>, 3>& I = corners.I;
         out.color = formulas::barycentric_affine(c[0], c[1], c[2], I[0], I[1], I[2]);
         out.N = facing(interpolated_normal(w, tri, local, c), view_at(out.P, sight), sight);
         break;
@@ -100,6 +115,30 @@ class SurfaceShader {
   }
 
  private:
+  // Colours lit at a triangle's vertices (flat: I[0] at p0), kept for the next pixels of the
+  // same triangle. They depend only on the triangle and the side it is seen from, so reuse
+  // gives the same bits as recomputing. Secondary rays see with V = −d and are not cached.
+  struct Corners {
+    std::uint64_t key = ~std::uint64_t{0};
+    bool ready = false;
+    std::array<Vec3<S>, 3> I;
+  };
+  static constexpr std::size_t kCacheSize = 64;
+
+  Corners* cached_corners(std::size_t object, std::size_t local, bool back,
+                          const Sight<S>& sight) {
+    if (sight.secondary) return nullptr;
+    const std::uint64_t key = (static_cast<std::uint64_t>(object) << 40) ^
+                              (static_cast<std::uint64_t>(local) << 1) ^ (back ? 1u : 0u);
+    if (cache_.empty()) cache_.resize(kCacheSize);
+    Corners& slot = cache_[static_cast<std::size_t>(key % kCacheSize)];
+    if (slot.key != key) {
+      slot.key = key;
+      slot.ready = false;
+    }
+    return &slot;
+  }
+
   Vec3<S> view_at(const Vec3<S>& P, const Sight<S>& sight) const {
     if (sight.secondary) return Vec3<S>(-*sight.ray);
     return view_vector(sc_, P);
@@ -128,6 +167,7 @@ class SurfaceShader {
 
   const SceneS<S>& sc_;
   std::vector<formulas::LightAtPoint<S>> scratch_;
+  std::vector<Corners> cache_;
 };
 
 }  // namespace shadeproof::reference
