@@ -122,6 +122,85 @@ TEST(Shading, PhongLightsEveryPixel) {
   }
 }
 
+// The infinite viewer (V = −forward = (0,0,1)), a point light with inverse-square attenuation
+// and per-light ambient, a directional light, global ambient and emission, Phong specular:
+// I = E + Ka⊗Ia + Σ f_att{Ka⊗Ia,i + Kd⊗Id,i·max(N·L,0) + Ks⊗Is,i·max(R·V,0)ⁿ}.
+TEST(Shading, InfiniteViewerAttenuationAndTwoLights) {
+  model::Scene s = hand_scene(model::Shading::phong);
+  s.viewer = model::Viewer::infinite;
+  s.global_ambient = {0.5, 0.5, 0.5};
+  s.materials[0].ambient = {0.25, 0.25, 0.25};
+  s.materials[0].emission = {0.0625, 0, 0};
+  s.materials[0].specular_model = model::SpecularModel::phong;
+  s.lights[0].ambient = {0.5, 0.5, 0.5};
+  s.lights[0].attenuation.form = model::AttenuationForm::inverse_square;
+  model::Light sun;
+  sun.type = model::LightType::directional;
+  sun.direction = {0, -0.6, -0.8};
+  sun.diffuse = {0.5, 0.5, 0.5};
+  sun.specular = {0.25, 0.25, 0.25};
+  s.lights.push_back(sun);
+  const model::Image img = render(s, options(113));
+  const V3 V{0, 0, 1};
+  for (const Pixel& p : kPixels) {
+    const V3 X{(p.x + 0.5L - 16) / 4, (16 - p.y - 0.5L) / 4, 0};
+    const std::size_t i = img.index(p.x, p.y);
+    ASSERT_EQ(img.id[i], 1u);
+    const auto term = [&](const V3& L, LD Id, LD Is, int ch) {
+      const LD NoL = dot(kN, L);
+      LD t = kKd[ch] * Id * std::max(NoL, LD(0));
+      if (NoL > 0) {
+        const V3 R{2 * NoL * kN.x - L.x, 2 * NoL * kN.y - L.y, 2 * NoL * kN.z - L.z};
+        t += kKs * Is * std::pow(std::max(dot(R, V), LD(0)), kShininess);
+      }
+      return t;
+    };
+    const V3 d = kLight - X;
+    const LD f_att = 1 / dot(d, d);
+    for (int ch = 0; ch < 3; ++ch) {
+      const LD want = (ch == 0 ? 0.0625L : 0) + 0.25L * 0.5L +
+                      f_att * (0.25L * 0.5L + term(unit(d), 1, 1, ch)) +
+                      term(V3{0, 0.6L, 0.8L}, 0.5L, 0.25L, ch);
+      expect_close(ch == 0 ? img.r[i] : ch == 1 ? img.g[i] : img.b[i], want);
+    }
+  }
+}
+
+// reflect·env(R_v) + refract·env(T_v) with the sky: R_v = 2(N·V)N − V, T_v by Snell with
+// η = 1.5, env(d) = horizon + (zenith − horizon)·d_y above the horizon, ground below.
+TEST(Shading, EnvironmentTermsOfTheSky) {
+  model::Scene s = hand_scene(model::Shading::phong);
+  s.lights.clear();
+  s.materials[0].reflect = 0.5;
+  s.materials[0].refract = 0.25;
+  s.materials[0].ior = 1.5;
+  s.environment.kind = model::EnvironmentKind::sky;
+  s.environment.checker_cells = 0;
+  const model::Image img = render(s, options(113));
+  const LD zenith[3] = {0.2L, 0.4L, 0.9L}, horizon[3] = {0.9L, 0.9L, 1.0L},
+           ground[3] = {0.3L, 0.25L, 0.2L};
+  const auto env = [&](V3 d, int ch) {
+    d = unit(d);
+    return d.y >= 0 ? horizon[ch] + (zenith[ch] - horizon[ch]) * d.y : ground[ch];
+  };
+  int below = 0;
+  for (const Pixel& p : kPixels) {
+    const V3 X{(p.x + 0.5L - 16) / 4, (16 - p.y - 0.5L) / 4, 0};
+    const V3 V = unit(kEye - X);
+    const LD c = dot(kN, V);
+    const V3 Rv{2 * c * kN.x - V.x, 2 * c * kN.y - V.y, 2 * c * kN.z - V.z};
+    const LD eta = 1.5L, ct = std::sqrt(1 - (1 - c * c) / (eta * eta));
+    const V3 Tv{-V.x / eta - (ct - c / eta) * kN.x, -V.y / eta - (ct - c / eta) * kN.y,
+                -V.z / eta - (ct - c / eta) * kN.z};
+    below += Rv.y < 0 ? 1 : 0;
+    const std::size_t i = img.index(p.x, p.y);
+    for (int ch = 0; ch < 3; ++ch)
+      expect_close(ch == 0 ? img.r[i] : ch == 1 ? img.g[i] : img.b[i],
+                   0.5L * env(Rv, ch) + 0.25L * env(Tv, ch));
+  }
+  EXPECT_GT(below, 0);  // both branches of the sky are used
+}
+
 TEST(Shading, BackgroundPixelsAreTheBackground) {
   model::Scene s = hand_scene(model::Shading::phong);
   s.background = {0.125, 0.25, 0.5};
