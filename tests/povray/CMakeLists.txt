@@ -11,3 +11,5 @@ if(TARGET shadeproof::reference)
   target_compile_definitions(povray_tests PRIVATE SHADEPROOF_HAVE_REFERENCE=1)
 endif()
 gtest_discover_tests(povray_tests DISCOVERY_TIMEOUT 60)
+target_compile_definitions(povray_tests PRIVATE
+  SHADEPROOF_SCENES_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes")

@@ -118,13 +118,14 @@ TEST(PovrayRunner, HangingProcessIsKilledAtTheLimit) {
   fs::remove_all(dir_pattern);
 }
 
-// The tiny scene can exceed 1 (Ka·Ia + Kd + Ks = 1.25 at d = 0): EXR. With Ks = 0.2 the bound
-// is 0.95: 16-bit PNG.
+// The tiny scene can exceed 1 (Ka·Ia + Kd + Ks = 1.25 at d = 0): 16-bit PNG and, for what
+// clips there, EXR. With Ks = 0.2 the bound is 0.95: 16-bit PNG alone.
 TEST(PovrayRunner, OutputFormatFollowsTheValueBound) {
   SHADEPROOF_REQUIRE_POVRAY();
   Log log;
   const auto image = render(tiny_scene(), Options{}, &log);
-  EXPECT_EQ(log.output_format, "exr-half");
+  EXPECT_EQ(log.output_format, "png16+exr-half");
+  EXPECT_NE(log.command.find("+FN16"), std::string::npos);
   EXPECT_NE(log.command.find("+FE"), std::string::npos);
   EXPECT_EQ(image.width, 4);
 }

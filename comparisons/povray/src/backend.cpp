@@ -161,12 +161,33 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
   std::string version;
   if (!available(options, &version)) throw model::BackendUnavailable("povray: " + version);
   if (log) log->version = version;
-  // 16-bit PNG (step 1/65535) when no value can exceed 1; half-float EXR otherwise (its
-  // 11-bit significand is far coarser, so PNG is preferred whenever it cannot clip).
-  const OutputFormat format =
-      detail::value_bound(scene) <= 1.0 ? OutputFormat::png16 : OutputFormat::exr;
-  model::Image image = run_sdl(export_sdl(scene), scene.camera.width, scene.camera.height,
-                               format, options, log);
+  // 16-bit PNG (step 1/65535) when no value can exceed 1. Otherwise both: the PNG where it did
+  // not clip (code < 65535), POV-Ray's half-float EXR (relative step 2^-11, ~60× coarser)
+  // only where it did: the finest value POV-Ray can give for every pixel, for one extra run.
+  const std::string sdl = export_sdl(scene);
+  const int w = scene.camera.width, h = scene.camera.height;
+  model::Image image = run_sdl(sdl, w, h, OutputFormat::png16, options, log);
+  if (detail::value_bound(scene) > 1.0) {
+    Log exr_log;
+    const model::Image exr = run_sdl(sdl, w, h, OutputFormat::exr, options, log ? &exr_log : nullptr);
+    std::size_t from_exr = 0;
+    for (auto [png_channel, exr_channel] :
+         {std::pair{&image.r, &exr.r}, std::pair{&image.g, &exr.g}, std::pair{&image.b, &exr.b}}) {
+      for (std::size_t k = 0; k < png_channel->size(); ++k) {
+        if ((*png_channel)[k] < 1.0f) continue;  // 65535/65535 is the only code read as 1
+        (*png_channel)[k] = (*exr_channel)[k];
+        ++from_exr;
+      }
+    }
+    image.metadata["shadeproof:povray_format"] = "png16+exr-half";
+    image.metadata["shadeproof:povray_exr_values"] = std::to_string(from_exr);
+    if (log) {
+      log->output_format = "png16+exr-half";
+      log->command += "; " + exr_log.command;
+      log->seconds += exr_log.seconds;
+      log->stderr_text += exr_log.stderr_text;
+    }
+  }
   return image;
 }
 
