@@ -33,10 +33,11 @@ SpecKind spec_kind(const model::Material& m) {
   return exact ? SpecKind::ct_beckmann_exact : SpecKind::ct_beckmann_schlick;
 }
 
-DrawLight draw_light(const model::Light& light, const model::Material& m) {
+DrawLight draw_light(const model::Light& light, const model::Material& m, const Vec3& eye) {
   DrawLight out;
   out.directional = light.type == model::LightType::directional;
-  store(out.position, out.directional ? Vec3(-light.direction.normalized()) : light.position);
+  store(out.position,
+        out.directional ? Vec3(-light.direction.normalized()) : Vec3(light.position - eye));
   store(out.ambient, m.ambient.cwiseProduct(light.ambient));
   store(out.diffuse, m.diffuse.cwiseProduct(light.diffuse));
   store(out.specular, m.specular.cwiseProduct(light.specular));
@@ -72,9 +73,9 @@ DrawParams draw_params(const model::Scene& scene, const model::Material& m,
   p.reflect = static_cast<float>(m.reflect);
   p.refract = static_cast<float>(m.refract);
   p.ior = static_cast<float>(m.ior);
-  store(p.eye, scene.camera.eye);
+  store(p.eye, Vec3::Zero());  // shading runs in eye-relative coordinates (world_vertices)
   store(p.view_dir, -forward);
-  for (const auto& light : scene.lights) p.lights.push_back(draw_light(light, m));
+  for (const auto& light : scene.lights) p.lights.push_back(draw_light(light, m, scene.camera.eye));
   const auto& env = scene.environment;
   p.sky.present = env.kind == model::EnvironmentKind::sky;
   store(p.sky.zenith, env.zenith);
@@ -100,14 +101,19 @@ Vec3 face_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
   return (p1 - p0).cross(p2 - p0).normalized();
 }
 
-void world_vertices(Draw& draw) {
+// The vertices as shaded are eye-relative, P − eye, formed in double and rounded once: the
+// float32 shading then sees small numbers near the viewer however far the scene is from the
+// origin (light positions are shifted alike in draw_light).
+void world_vertices(Draw& draw, const Vec3& eye) {
   const model::Object& object = *draw.object;
   const model::Mesh& mesh = object.mesh;
   draw.positions.clear();
   draw.positions.reserve(mesh.positions.size());
   for (const auto& p : mesh.positions)
     draw.positions.push_back((object.transform * p.homogeneous()).head<3>());
-  const auto& pos = draw.positions;
+  std::vector<Vec3> pos;
+  pos.reserve(draw.positions.size());
+  for (const auto& p : draw.positions) pos.push_back(p - eye);
 
   draw.vertices.clear();
   if (draw.shading == model::Shading::flat) {
@@ -170,7 +176,7 @@ Frame prepare_frame(const model::Scene& scene, Mode mode) {
     draw.params = draw_params(scene, scene.materials.at(object.material), f.forward);
     draw.key = {draw.params.spec, draw.params.local_viewer, draw.params.environment,
                 f.accurate, false};
-    world_vertices(draw);
+    world_vertices(draw, cam.eye);
     f.draws.push_back(std::move(draw));
   }
   return f;

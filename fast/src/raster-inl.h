@@ -28,10 +28,12 @@ using detail::TileScratch;
 using detail::Triangle;
 
 // f(x + k, y) for the lanes k = 0, 1, …, evaluated as f(x0, y) + ax·(x + k − x0) with x0
-// the tile's first column: the row's value at x0 in double (the constant may be large,
-// cancelling against ax·x + ay·y), then one float multiply and one add, never fused. The
-// result depends only on the pixel, not on the vector width or where a span starts, so
-// every target computes the same depth bit for bit (coverage must not depend on the target).
+// the first pixel of the row's span: f(x0, y) in double (the plane's constant may be large,
+// cancelling against ax·x + ay·y), rounded once; then one float multiply and one add, never
+// fused. At x0 the pixel is inside the triangle, so no term is much larger than the values
+// the plane takes there (a barycentric in [0, 1]). The result depends only on the pixel and
+// the span, not on the vector width, so every target computes the same depth bit for bit
+// (coverage must not depend on the target).
 template <class D>
 HWY_INLINE VF<D> PlaneAt(D d, const Plane& plane, int x, int y, int x0, VF<D> iota) {
   const double base = plane.c + plane.ax * x0 + plane.ay * y;
@@ -48,7 +50,7 @@ struct TileRect {
   }
 };
 
-// Calls body(y, x, in_span_mask) for every vector of pixels of `tri` in the tile.
+// Calls body(y, x, span_start, in_span_mask) for every vector of pixels of `tri` in the tile.
 template <class D, class Body>
 HWY_INLINE void ForEachSpanVector(D d, const Triangle& tri, const TileRect& r, Body&& body) {
   const int N = static_cast<int>(hn::Lanes(d));
@@ -58,7 +60,7 @@ HWY_INLINE void ForEachSpanVector(D d, const Triangle& tri, const TileRect& r, B
     int lo, hi;
     if (!detail::row_span(tri, y, xa, xb, lo, hi)) continue;
     for (int x = lo; x <= hi; x += N)
-      body(y, x, hn::FirstN(d, static_cast<std::size_t>(hi - x + 1)));
+      body(y, x, lo, hn::FirstN(d, static_cast<std::size_t>(hi - x + 1)));
   }
 }
 
@@ -74,9 +76,9 @@ inline void VisibilityPass(const detail::Frame& f, const std::vector<std::uint32
   for (const std::uint32_t index : bin) {
     const Triangle& tri = f.triangles[index];
     const auto id = hn::Set(du, tri.id + 1);
-    ForEachSpanVector(d, tri, r, [&](int y, int x, auto in_span) {
+    ForEachSpanVector(d, tri, r, [&](int y, int x, int lo, auto in_span) {
       // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
-      const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, r.x0, iota));
+      const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, lo, iota));
       float* z = s.depth + r.local(x, y);
       const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
                              hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
@@ -120,7 +122,7 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
     queued_draw = tri.draw;
     const float* a = f.attributes.data() + tri.attr;
     const auto id = hn::Set(du, tri.id + 1);
-    ForEachSpanVector(d, tri, r, [&](int y, int x, auto in_span) {
+    ForEachSpanVector(d, tri, r, [&](int y, int x, int lo, auto in_span) {
       const std::size_t pixel = r.local(x, y);
       const auto m = hn::And(in_span,
                              hn::RebindMask(d, hn::Eq(hn::LoadU(du, s.id + pixel), id)));
@@ -128,10 +130,10 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
       // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
       VF<D> b[3];
       if (draw.screen_interpolation) {
-        for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, tri.b[i], x, y, r.x0, iota);
+        for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, tri.b[i], x, y, lo, iota);
       } else {
-        const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, r.x0, iota));
-        for (int i = 0; i < 3; ++i) b[i] = hn::Mul(PlaneAt(d, tri.q[i], x, y, r.x0, iota), w);
+        const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, lo, iota));
+        for (int i = 0; i < 3; ++i) b[i] = hn::Mul(PlaneAt(d, tri.q[i], x, y, lo, iota), w);
       }
       auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
         return hn::MulAdd(b[0], hn::Set(d, v[0]),

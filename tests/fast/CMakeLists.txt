@@ -1,4 +1,5 @@
-# fast_tests: the SIMD rasterizer on every compiled Highway target plus the scalar fallback.
+# fast_tests: the SIMD rasterizer on every compiled Highway target plus the scalar fallback,
+# and (when the reference renderer is built) its agreement with the reference.
 add_executable(fast_tests
   raster_test.cpp
   shading_test.cpp
@@ -6,4 +7,11 @@ add_executable(fast_tests
 target_include_directories(fast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fast_tests PRIVATE shadeproof::fast shadeproof::model GTest::gtest_main
   shadeproof::warnings)
+if(TARGET shadeproof::reference)
+  target_sources(fast_tests PRIVATE agreement_test.cpp)
+  target_link_libraries(fast_tests PRIVATE shadeproof::reference)
+  target_compile_definitions(fast_tests PRIVATE
+    SHADEPROOF_SCENE_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes"
+    SHADEPROOF_BOUNDS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/agreement_bounds.txt")
+endif()
 gtest_discover_tests(fast_tests DISCOVERY_TIMEOUT 60)
