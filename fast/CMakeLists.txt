@@ -19,4 +19,6 @@ if(SHADEPROOF_BUILD_BENCHMARKS)
   target_include_directories(fast_bench PRIVATE src bench)
   target_link_libraries(fast_bench PRIVATE shadeproof::fast hwy::hwy hwy::hwy_contrib TBB::tbb
     benchmark::benchmark shadeproof::warnings shadeproof::opt_fast)
+  target_compile_definitions(fast_bench PRIVATE
+    SHADEPROOF_SCENE_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes")
 endif()

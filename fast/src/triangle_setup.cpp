@@ -202,6 +202,18 @@ class TriangleBuilder {
 void setup_triangles(Frame& frame) {
   frame.triangles.clear();
   frame.attributes.clear();
+  // Reserve for the unclipped case: growing these by doubling costs page faults and copies
+  // that dominate the set-up of a million-triangle frame.
+  std::size_t triangles = 0, attributes = 0;
+  for (const Draw& d : frame.draws) {
+    const std::size_t n = d.object->mesh.triangles.size();
+    triangles += n;
+    attributes += n * (d.shading == model::Shading::phong     ? kPhongAttributes
+                       : d.shading == model::Shading::gouraud ? kGouraudAttributes
+                                                              : kFlatAttributes);
+  }
+  frame.triangles.reserve(triangles);
+  frame.attributes.reserve(attributes);
   TriangleBuilder builder(frame);
   for (std::uint32_t d = 0; d < frame.draws.size(); ++d) {
     const auto count = frame.draws[d].object->mesh.triangles.size();

@@ -1,0 +1,180 @@
+// Benchmarks of the fast path: whole frames (the two 1920×1080 performance scenes and the
+// standard 256×256 scenes), the shading kernel per model and light count on every target
+// against the FMA peak measured in the same run, and the set-up stages.
+//   fast_bench --benchmark_out=fast.json --benchmark_out_format=json
+#include "backend.hpp"
+#include "frame.hpp"
+#include "scenes.hpp"
+
+#include "shadeproof/fast/fast_renderer.hpp"
+#include "shadeproof/model/scene_io.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+namespace shadeproof::fast::bench {
+namespace {
+
+using detail::Backend;
+
+// Flops per pixel-light of the Blinn kernel with an attenuated point light, counted from the
+// operations it executes (an FMA is 2, sqrt/div/compare/select 1; Highway's Log1p and Exp
+// about 25 and 20): L and its normalisation 24, attenuation 6, N·L and Lambert 6, the
+// ambient/diffuse terms 6, H and its normalisation 24, N·H 5, δ = |N − H|²/2 9, the power
+// 55, the specular term and the sum 12.
+constexpr double kBlinnFlopsPerPixelLight = 147;
+
+double fma_peak_flops(const Backend& b) {  // one thread, flops/s
+  const std::size_t iterations = 20'000'000;
+  b.fma_peak_loop(1000);
+  const auto t0 = std::chrono::steady_clock::now();
+  benchmark::DoNotOptimize(b.fma_peak_loop(iterations));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return 2.0 * 8 * static_cast<double>(b.lanes) * static_cast<double>(iterations) / s;
+}
+
+void BM_FmaPeak(benchmark::State& state, Target target) {
+  const Backend* b = detail::backend_for(target);
+  for (auto _ : state) benchmark::DoNotOptimize(b->fma_peak_loop(1'000'000));
+  state.counters["flops"] = benchmark::Counter(
+      2.0 * 8 * static_cast<double>(b->lanes) * 1e6 * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+  state.SetLabel(b->name);
+}
+
+// The shading kernel alone over 4096 varied points, per target, model and light count.
+void BM_ShadeKernel(benchmark::State& state, Target target, detail::SpecKind spec,
+                    bool accurate) {
+  const Backend* b = detail::backend_for(target);
+  const int lights = static_cast<int>(state.range(0));
+  model::Scene scene = sphere_scene(lights);
+  detail::Frame f = detail::prepare_frame(scene, accurate ? Mode::accurate : Mode::fast);
+  detail::Draw& draw = f.draws[0];
+  draw.params.spec = spec;
+  draw.key.spec = spec;
+  const std::size_t n = 4096;
+  std::vector<float> data(9 * n);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float x = u(rng), y = u(rng), z = 1.5f - 0.3f * std::abs(u(rng));
+    data[i] = x, data[n + i] = y, data[2 * n + i] = z - 3;  // eye-relative
+    data[3 * n + i] = x, data[4 * n + i] = y, data[5 * n + i] = z;
+  }
+  const float* in[6];
+  float* out[3];
+  for (int k = 0; k < 6; ++k) in[k] = data.data() + k * n;
+  for (int k = 0; k < 3; ++k) out[k] = data.data() + (6 + k) * n;
+  for (auto _ : state) {
+    b->shade_points(draw.key, draw.params, n, in, out);
+    benchmark::ClobberMemory();
+  }
+  const double pixel_lights = static_cast<double>(n) * lights * static_cast<double>(state.iterations());
+  state.counters["pixel_lights/s"] = benchmark::Counter(pixel_lights, benchmark::Counter::kIsRate);
+  if (spec == detail::SpecKind::blinn) {
+    static std::map<Target, double> peak;
+    if (!peak.count(target)) peak[target] = fma_peak_flops(*b);
+    state.counters["fma_peak_fraction"] = benchmark::Counter(
+        pixel_lights * kBlinnFlopsPerPixelLight / peak[target], benchmark::Counter::kIsRate);
+  }
+  state.SetLabel(std::string(b->name) + " " + detail::kernel_name(draw.key));
+}
+
+void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, bool generic) {
+  Options o;
+  o.mode = mode;
+  o.generic_kernel = generic;
+  o.threads = static_cast<int>(state.range(0));
+  Log log;
+  for (auto _ : state) benchmark::DoNotOptimize(render(scene, o, &log));
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["pixels/s"] = benchmark::Counter(static_cast<double>(log.covered_pixels) * frames,
+                                                  benchmark::Counter::kIsRate);
+  state.counters["pixel_lights/s"] = benchmark::Counter(
+      static_cast<double>(log.covered_pixels * scene.lights.size()) * frames,
+      benchmark::Counter::kIsRate);
+  state.counters["triangles/s"] = benchmark::Counter(static_cast<double>(log.triangles) * frames,
+                                                     benchmark::Counter::kIsRate);
+  state.SetLabel(log.target + (generic ? " generic" : " specialised"));
+}
+
+// The set-up stages in double: frame (vertices, normals), triangles, binning.
+void BM_Setup(benchmark::State& state, const model::Scene& scene) {
+  for (auto _ : state) {
+    detail::Frame f = detail::prepare_frame(scene, Mode::accurate);
+    for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
+    detail::setup_triangles(f);
+    detail::bin_triangles(f);
+    benchmark::DoNotOptimize(f.bins.data());
+  }
+  state.counters["triangles/s"] = benchmark::Counter(
+      static_cast<double>(model::primitive_count(scene)) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
+void register_all() {
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  benchmark::AddCustomContext("fast_target", detail::dispatched_backend().name);
+  benchmark::AddCustomContext("fast_threads", std::to_string(threads));
+  static const model::Scene one = sphere_scene(1), eight = sphere_scene(8),
+                            tiny = tiny_triangles_scene(), diffuse = diffuse_sphere_scene();
+  for (Mode mode : {Mode::accurate, Mode::fast}) {
+    const std::string m = mode == Mode::accurate ? "accurate" : "fast";
+    benchmark::RegisterBenchmark(("BM_Frame/sphere_1_light/" + m).c_str(), BM_Frame, one, mode, false)
+        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Frame/sphere_8_lights/" + m).c_str(), BM_Frame, eight, mode, false)
+        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Frame/tiny_triangles/" + m).c_str(), BM_Frame, tiny, mode, false)
+        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+  }
+  // Specialised against the generic all-features kernel.
+  for (bool generic : {false, true}) {
+    const std::string g = generic ? "generic" : "specialised";
+    benchmark::RegisterBenchmark(("BM_Kernels/diffuse_sphere/" + g).c_str(), BM_Frame, diffuse,
+                                 Mode::accurate, generic)
+        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Kernels/sphere_8_lights/" + g).c_str(), BM_Frame, eight,
+                                 Mode::accurate, generic)
+        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RegisterBenchmark("BM_Setup/sphere", BM_Setup, one)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Setup/tiny_triangles", BM_Setup, tiny)->Unit(benchmark::kMillisecond);
+  using detail::SpecKind;
+  for (Target t : supported_targets()) {
+    const std::string tn = target_name(t);
+    benchmark::RegisterBenchmark(("BM_FmaPeak/" + tn).c_str(), BM_FmaPeak, t);
+    for (SpecKind spec : {SpecKind::none, SpecKind::phong, SpecKind::blinn,
+                          SpecKind::ct_beckmann_schlick, SpecKind::ct_ggx_exact})
+      for (bool accurate : {true, false})
+        benchmark::RegisterBenchmark(("BM_ShadeKernel/" + tn + "/" + detail::spec_kind_name(spec) +
+                                      (accurate ? "/accurate" : "/fast")).c_str(),
+                                     BM_ShadeKernel, t, spec, accurate)
+            ->Arg(1)->Arg(8);
+  }
+#ifdef SHADEPROOF_SCENE_DIR
+  static std::vector<model::Scene> standard;
+  for (const auto& e : std::filesystem::directory_iterator(SHADEPROOF_SCENE_DIR))
+    if (e.path().extension() == ".json" && e.path().filename() != "gate.json") {
+      model::Scene s = model::load_scene(e.path().string());
+      if (!model::needs_raycast(s)) standard.push_back(std::move(s));
+    }
+  for (const auto& s : standard)
+    benchmark::RegisterBenchmark(("BM_Standard/" + s.name).c_str(), BM_Frame, s, Mode::accurate, false)
+        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+#endif
+}
+
+}  // namespace
+}  // namespace shadeproof::fast::bench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  shadeproof::fast::bench::register_all();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
