@@ -1,0 +1,114 @@
+// `shadeproof run`: render a suite with every backend, compare, time, gate, report.
+#include "command.hpp"
+
+#include "shadeproof/model/errors.hpp"
+#if SHADEPROOF_HAVE_HARNESS
+#include "shadeproof/harness/runner.hpp"
+#endif
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace shadeproof::cli {
+namespace {
+
+#if SHADEPROOF_HAVE_HARNESS
+
+// "reference,fast" → {"reference", "fast"}; empty tokens are refused.
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> tokens;
+  std::stringstream in(list);
+  for (std::string token; std::getline(in, token, ',');) {
+    if (token.empty()) throw model::InputError("--backends", list, "empty name in the list");
+    tokens.push_back(token);
+  }
+  return tokens;
+}
+
+struct RunArgs {
+  harness::RunOptions options;
+  std::string backends = "reference,fast";
+  std::vector<std::string> require;
+  bool quiet = false;
+  bool no_plot = false;
+};
+
+int run(RunArgs& args) {
+  args.options.backends = split_list(args.backends);
+  for (const std::string& value : args.require) {
+    for (const std::string& name : split_list(value)) args.options.require.push_back(name);
+  }
+  args.options.progress = !args.quiet;
+  args.options.plot = !args.no_plot;
+  const int code = harness::run_suite(args.options);
+  if (!args.quiet) {
+    std::cerr << (code == model::kExitOk ? "gate passed" : "gate FAILED") << "; reports in "
+              << args.options.out_dir << "/ (report.html, report.md, summary.json, junit.xml)\n";
+  }
+  return code;
+}
+
+Runner setup(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  args->options.suite_dir = "comparisons/scenes";
+  args->options.out_dir = "out/run";
+  CLI::App* command = app.add_subcommand(
+      "run",
+      "Render a suite with every backend and configuration, compare each with the truth "
+      "and the pairs its gate file lists, time them, and write report.html, report.md, "
+      "summary.json and junit.xml (docs/harness.md). Exit 1 when any gate fails.");
+  auto& o = args->options;
+  command->add_option("--suite", o.suite_dir, "Suite directory: scenes *.json and gate.json")
+      ->capture_default_str();
+  command->add_option("--gate", o.gate_path, "Gate file (default: SUITE/gate.json)");
+  command->add_option("--out", o.out_dir, "Output directory")->capture_default_str();
+  command
+      ->add_option("--backends", args->backends,
+                   "Comma list: reference (truth, lower precisions, float32 inputs), fast "
+                   "(accurate and fast modes), or single configurations (reference-53, "
+                   "reference-f32in, fast-accurate, …). The truth is always rendered.")
+      ->capture_default_str();
+  command->add_option("--backend", o.commands,
+                      "Your own renderer: 'cmd:PROGRAM ARGS {scene} {out}' or "
+                      "'NAME=cmd:…' (no shell; exit code 4 means not expressible)");
+  command
+      ->add_option("--precision", o.truth_bits,
+                   "Significand bits of the truth (113 float128; more: MPFR, slow)")
+      ->check(CLI::Range(16, 100000))
+      ->capture_default_str();
+  command->add_option("--repeat", o.repeat, "Renders per configuration; the median is reported")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  command->add_option("--shard", o.shard, "Run slice I of N (I/N, 1 ≤ I ≤ N) of the suite");
+  command->add_option("--require", args->require,
+                      "Backends that must be in this build (reference, fast, cmd, povray, "
+                      "mesa): exit 3 otherwise");
+  command->add_option("--threads", o.threads, "Worker threads, 0 = all cores")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  command->add_option("--time-limit", o.command_time_limit, "cmd backends: seconds per render")
+      ->check(CLI::Range(0.001, 1e6))
+      ->capture_default_str();
+  command->add_flag("--keep-images", o.keep_images, "Keep every EXR in OUT/scenes/<scene>/");
+  command->add_flag("--no-plot", args->no_plot, "Skip the error-versus-time plots");
+  command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  return [args] { return run(*args); };
+}
+
+#else
+
+Runner setup(CLI::App& app) {
+  app.add_subcommand("run", "Run a suite (not in this build: no harness library)");
+  return [] {
+    std::cerr << "error: this build has no harness library\n";
+    return static_cast<int>(model::kExitUnavailable);
+  };
+}
+
+#endif
+
+const bool registered = register_command("run", 30, setup);
+
+}  // namespace
+}  // namespace shadeproof::cli

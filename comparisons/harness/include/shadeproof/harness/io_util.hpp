@@ -1,0 +1,21 @@
+// Small helpers the report writers share: files, escaping, number formatting.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace shadeproof::harness {
+
+// Writes beside `path` and renames, so a reader never sees half a report. Throws
+// model::IoError naming the file.
+void write_text_file(const std::string& path, std::string_view text);
+std::string read_text_file(const std::string& path);  // throws model::IoError
+
+// &, <, >, " and ' as entities: safe in XML and HTML text and attribute values. Characters
+// XML 1.0 forbids (control characters other than tab, newline, return) become U+FFFD.
+std::string xml_escape(std::string_view text);
+
+// Four significant digits ("3.142e-07", "0.5"), "inf", "nan": for tables read by people.
+std::string format_short(double value);
+
+}  // namespace shadeproof::harness

@@ -1,0 +1,204 @@
+// Gate file parsing and validation. Every refusal names the file, the JSON pointer and the
+// problem, so that a typo in a threshold is found before an hour of rendering.
+#include "shadeproof/harness/gate.hpp"
+
+#include "shadeproof/harness/configuration.hpp"
+#include "shadeproof/model/errors.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+namespace shadeproof::harness {
+namespace {
+
+using nlohmann::json;
+
+// RFC 6901: '~' → "~0", '/' → "~1".
+std::string pointer_token(const std::string& token) {
+  std::string out;
+  for (char c : token) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+struct Reader {
+  const std::string& file;
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
+    throw model::InputError(file, pointer.empty() ? "/" : pointer, problem);
+  }
+
+  void expect_keys(const json& value, const std::string& pointer,
+                   std::initializer_list<std::string_view> allowed) const {
+    if (!value.is_object()) fail(pointer, "expected an object");
+    for (const auto& [key, unused] : value.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string known;
+      for (auto name : allowed) known += (known.empty() ? "" : ", ") + std::string(name);
+      fail(pointer + "/" + pointer_token(key),
+           "unknown key '" + key + "' (expected one of: " + known + ")");
+    }
+  }
+
+  std::string string(const json& value, const std::string& pointer) const {
+    if (!value.is_string()) fail(pointer, "expected a string");
+    return value.get<std::string>();
+  }
+
+  std::string why(const json& object, const std::string& pointer) const {
+    if (!object.contains("why")) fail(pointer, "missing required key 'why' (the reasoning)");
+    std::string text = string(object["why"], pointer + "/why");
+    if (text.find_first_not_of(" \t\n") == std::string::npos) {
+      fail(pointer + "/why", "must say why (empty)");
+    }
+    return text;
+  }
+
+  double number(const json& value, const std::string& pointer, double lo, double hi) const {
+    if (!value.is_number()) fail(pointer, "expected a number");
+    const double x = value.get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi) {
+      std::ostringstream problem;
+      problem << "expected a number in [" << lo << ", " << hi << "], got " << x;
+      fail(pointer, problem.str());
+    }
+    return x;
+  }
+
+  std::uint64_t count(const json& value, const std::string& pointer) const {
+    if (!value.is_number_integer() || value.get<std::int64_t>() < 0) {
+      fail(pointer, "expected a non-negative integer");
+    }
+    return value.get<std::uint64_t>();
+  }
+};
+
+constexpr double kInf = INFINITY;
+
+Thresholds read_thresholds(const Reader& in, const json& pair, const std::string& pointer) {
+  Thresholds t;
+  auto at = [&](const char* key) { return pointer + "/" + key; };
+  auto number = [&](const char* key, double hi) { return in.number(pair[key], at(key), 0, hi); };
+  auto count = [&](const char* key) { return in.count(pair[key], at(key)); };
+  if (pair.contains("fail")) t.fail = number("fail", kInf);
+  if (pair.contains("failrelative")) t.failrelative = number("failrelative", kInf);
+  if (pair.contains("failpercent")) t.failpercent = number("failpercent", 100);
+  if (pair.contains("hardfail")) t.hardfail = number("hardfail", kInf);
+  if (pair.contains("fail-ulp")) t.fail_ulp = count("fail-ulp");
+  if (pair.contains("warn")) t.warn = number("warn", kInf);
+  if (pair.contains("warnrelative")) t.warnrelative = number("warnrelative", kInf);
+  if (pair.contains("warnpercent")) t.warnpercent = number("warnpercent", 100);
+  if (pair.contains("hardwarn")) t.hardwarn = number("hardwarn", kInf);
+  if (pair.contains("warn-ulp")) t.warn_ulp = count("warn-ulp");
+  if (pair.contains("allow-failures")) t.allow_failures = count("allow-failures");
+  if (pair.contains("allow-coverage")) t.allow_coverage = count("allow-coverage");
+  if (t.hardfail && *t.hardfail < t.fail) {
+    in.fail(at("hardfail"), "hardfail is below fail: every failing pixel would fail hard");
+  }
+  if (t.warn && *t.warn > t.fail) {
+    in.fail(at("warn"), "warn is above fail: nothing could warn without failing");
+  }
+  return t;
+}
+
+PairGate read_pair(const Reader& in, const json& pair, const std::string& pointer) {
+  in.expect_keys(pair, pointer,
+                 {"a", "b", "why", "fail", "failrelative", "failpercent", "hardfail", "fail-ulp",
+                  "warn", "warnrelative", "warnpercent", "hardwarn", "warn-ulp",
+                  "allow-failures", "allow-coverage"});
+  PairGate gate;
+  gate.pointer = pointer;
+  if (!pair.contains("a")) in.fail(pointer, "missing required key 'a' (a configuration)");
+  gate.a = in.string(pair["a"], pointer + "/a");
+  if (pair.contains("b")) gate.b = in.string(pair["b"], pointer + "/b");
+  for (const auto& [key, name] : {std::pair{"/a", gate.a}, std::pair{"/b", gate.b}}) {
+    if (!is_configuration_name(name)) {
+      in.fail(pointer + key,
+              "unknown configuration '" + name +
+                  "' (expected truth, reference-<bits>, reference-f32in, fast-accurate, "
+                  "fast-fast, cmd or cmd-<name>)");
+    }
+  }
+  if (gate.a == gate.b) in.fail(pointer + "/b", "a pair compares two different configurations");
+  gate.thresholds = read_thresholds(in, pair, pointer);
+  gate.why = in.why(pair, pointer);
+  return gate;
+}
+
+SceneGate read_scene_gate(const Reader& in, const json& entry, const std::string& pointer) {
+  in.expect_keys(entry, pointer, {"why", "pairs"});
+  SceneGate gate;
+  gate.why = in.why(entry, pointer);
+  if (!entry.contains("pairs")) in.fail(pointer, "missing required key 'pairs'");
+  const json& pairs = entry["pairs"];
+  if (!pairs.is_array()) in.fail(pointer + "/pairs", "expected an array");
+  std::set<std::pair<std::string, std::string>> seen;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const std::string at = pointer + "/pairs/" + std::to_string(i);
+    PairGate pair = read_pair(in, pairs[i], at);
+    if (!seen.insert({pair.a, pair.b}).second) {
+      in.fail(at, "the pair " + pair.a + " / " + pair.b + " is listed twice");
+    }
+    gate.pairs.push_back(std::move(pair));
+  }
+  return gate;
+}
+
+}  // namespace
+
+const std::vector<PairGate>& Gate::pairs_for(const std::string& scene) const {
+  const auto it = scenes.find(scene);
+  return it == scenes.end() ? defaults.pairs : it->second.pairs;
+}
+
+Gate parse_gate(const std::string& text, const std::string& path,
+                const std::vector<std::string>& scene_names) {
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw model::InputError(path, "", std::string("not valid JSON: ") + e.what());
+  }
+  const Reader in{path};
+  in.expect_keys(document, "", {"version", "why", "default", "scenes"});
+  if (!document.contains("version") || document["version"] != 1) {
+    in.fail("/version", "expected \"version\": 1");
+  }
+  Gate gate;
+  gate.path = path;
+  gate.why = in.why(document, "");
+  if (!document.contains("default")) in.fail("", "missing required key 'default'");
+  gate.defaults = read_scene_gate(in, document["default"], "/default");
+  if (document.contains("scenes")) {
+    const json& scenes = document["scenes"];
+    if (!scenes.is_object()) in.fail("/scenes", "expected an object");
+    for (const auto& [name, entry] : scenes.items()) {
+      const std::string at = "/scenes/" + pointer_token(name);
+      if (std::find(scene_names.begin(), scene_names.end(), name) == scene_names.end()) {
+        in.fail(at, "no scene '" + name + "' in the suite");
+      }
+      gate.scenes[name] = read_scene_gate(in, entry, at);
+    }
+  }
+  return gate;
+}
+
+Gate load_gate(const std::string& path, const std::vector<std::string>& scene_names) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw model::InputError(path, "", "cannot read the gate file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_gate(text.str(), path, scene_names);
+}
+
+}  // namespace shadeproof::harness

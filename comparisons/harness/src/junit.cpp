@@ -1,0 +1,74 @@
+// junit.xml: one testcase per scene and gated pair, as CI systems read it.
+#include "shadeproof/harness/io_util.hpp"
+#include "shadeproof/harness/reports.hpp"
+
+#include <sstream>
+
+namespace shadeproof::harness {
+namespace {
+
+// The figures a failure message carries, in a fixed order.
+std::string numbers(const Metrics& m) {
+  std::ostringstream out;
+  for (const char* key : {"max_abs", "mean_abs", "rmse", "psnr", "max_ulp", "mean_ulp",
+                          "fail_pixels", "fail_percent", "coverage_only_a", "coverage_only_b",
+                          "coverage_id_differs"}) {
+    const auto it = m.find(key);
+    if (it != m.end()) out << key << '=' << format_short(it->second) << ' ';
+  }
+  return out.str();
+}
+
+double seconds_of(const SceneRecord& scene, const std::string& configuration) {
+  for (const auto& r : scene.renders) {
+    if (r.configuration == configuration) return r.timing.median;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+std::string junit_xml(const Summary& summary) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<testsuites name=\"shadeproof\" tests=\"" << summary.totals.pairs << "\" failures=\""
+      << summary.totals.failed << "\" skipped=\"" << summary.totals.skipped << "\">\n";
+  for (const SceneRecord& scene : summary.scenes) {
+    int failures = scene.error.empty() ? 0 : 1, skipped = 0;
+    for (const PairRecord& p : scene.pairs) {
+      failures += p.verdict == Verdict::fail;
+      skipped += p.verdict == Verdict::skipped;
+    }
+    const std::size_t tests = scene.pairs.size() + (scene.error.empty() ? 0 : 1);
+    out << "  <testsuite name=\"" << xml_escape(scene.name) << "\" tests=\"" << tests
+        << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\">\n";
+    if (!scene.error.empty()) {
+      out << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\"load\">\n"
+          << "      <failure message=\"" << xml_escape(scene.error) << "\"/>\n"
+          << "    </testcase>\n";
+    }
+    for (const PairRecord& p : scene.pairs) {
+      out << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\""
+          << xml_escape(p.a + " vs " + p.b) << "\" time=\"" << seconds_of(scene, p.a)
+          << "\">\n";
+      if (p.verdict == Verdict::fail) {
+        std::string message;
+        for (const auto& f : p.failures) message += (message.empty() ? "" : "; ") + f;
+        out << "      <failure message=\"" << xml_escape(message) << "\">"
+            << xml_escape(numbers(p.metrics) + "\nwhy these thresholds: " + p.why)
+            << "</failure>\n";
+      } else if (p.verdict == Verdict::skipped) {
+        out << "      <skipped message=\"" << xml_escape(p.reason) << "\"/>\n";
+      } else {
+        out << "      <system-out>" << xml_escape(verdict_name(p.verdict)) << ' '
+            << xml_escape(numbers(p.metrics)) << "</system-out>\n";
+      }
+      out << "    </testcase>\n";
+    }
+    out << "  </testsuite>\n";
+  }
+  out << "</testsuites>\n";
+  return out.str();
+}
+
+}  // namespace shadeproof::harness

@@ -1,0 +1,212 @@
+// The suite run: validate everything, then per scene render every configuration, compare
+// each with the truth and every gated pair, and write the reports.
+#include "shadeproof/harness/runner.hpp"
+
+#include "shadeproof/harness/backends.hpp"
+#include "shadeproof/harness/configuration.hpp"
+#include "shadeproof/harness/gate.hpp"
+#include "shadeproof/harness/pair_compare.hpp"
+#include "shadeproof/harness/progress.hpp"
+#include "shadeproof/harness/reports.hpp"
+#include "shadeproof/harness/suite.hpp"
+#include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/png_io.hpp"
+#include "shadeproof/model/scene_io.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+namespace shadeproof::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kBackendNames = {"reference", "fast", "cmd", "povray", "mesa"};
+
+void check_required(const std::vector<std::string>& required) {
+  for (const std::string& name : required) {
+    if (std::find(kBackendNames.begin(), kBackendNames.end(), name) == kBackendNames.end()) {
+      throw model::InputError("--require", name,
+                              "unknown backend (expected reference, fast, cmd, povray, mesa)");
+    }
+    if (!backend_in_build(name)) {
+      throw model::BackendUnavailable(name + " is required (--require) but not in this build");
+    }
+  }
+}
+
+struct Rendered {
+  const RenderRecord* record = nullptr;
+  const model::Image* image = nullptr;
+};
+
+// The pair's verdict before any pixel is looked at: skipped or failed because of a render.
+bool settle_without_images(PairRecord& pair, const std::map<std::string, Rendered>& rendered) {
+  for (const std::string& name : {pair.b, pair.a}) {
+    const auto it = rendered.find(name);
+    if (it == rendered.end()) {
+      pair.verdict = Verdict::skipped;
+      pair.reason = name + " is not in this run (--backends)";
+      return true;
+    }
+    const RenderRecord& r = *it->second.record;
+    if (r.status == RenderStatus::skipped) {
+      pair.verdict = Verdict::skipped;
+      pair.reason = name + " skipped: " + r.reason;
+      return true;
+    }
+    if (r.status == RenderStatus::failed) {
+      pair.verdict = Verdict::fail;
+      pair.failures.push_back(name + " failed to render: " + r.reason);
+      return true;
+    }
+  }
+  if (!comparison_available()) {
+    pair.verdict = Verdict::skipped;
+    pair.reason = "this build has no comparison library";
+    return true;
+  }
+  return false;
+}
+
+SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
+                      const std::vector<Configuration>& configurations, const Gate& gate,
+                      const RunOptions& options, Progress& progress) {
+  SceneRecord scene;
+  scene.name = entry.name;
+  scene.file = entry.path;
+  scene.width = loaded.camera.width;
+  scene.height = loaded.camera.height;
+  const std::string folder = scene_folder(entry.name);
+  fs::create_directories(fs::path(options.out_dir) / folder);
+  auto out_path = [&](const std::string& file) {
+    return (fs::path(options.out_dir) / folder / file).string();
+  };
+
+  std::map<std::string, model::Image> images;
+  scene.renders.reserve(configurations.size());
+  for (const Configuration& c : configurations) {
+    RenderRecord record;
+    record.configuration = c.name;
+    progress.start_render(entry.name, c.name);
+    if (!backend_in_build(c.backend)) {
+      record.reason = std::string("unavailable: this build has no ") + backend_name(c.backend) +
+                      " backend";
+    } else {
+      RenderRequest request;
+      request.scene = &loaded;
+      request.scene_path = entry.path;
+      request.output_path = out_path(c.name + ".exr");
+      request.repeat = options.repeat;
+      request.threads = options.threads;
+      request.time_limit_seconds = options.command_time_limit;
+      RenderOutcome outcome = render_configuration(c, request);
+      record.status = outcome.status;
+      record.reason = outcome.reason;
+      record.timing = outcome.timing;
+      if (outcome.status == RenderStatus::rendered) {
+        record.preview = folder + "/" + c.name + ".png";
+        model::write_preview_png(out_path(c.name + ".png"), outcome.image);
+        if (options.keep_images) {
+          record.image = folder + "/" + c.name + ".exr";
+          outcome.image.metadata["shadeproof:scene"] = entry.path;
+          outcome.image.metadata["shadeproof:configuration"] = c.name;
+          model::write_exr(out_path(c.name + ".exr"), outcome.image);
+        } else if (c.backend == BackendKind::command) {
+          fs::remove(out_path(c.name + ".exr"));
+        }
+        images.emplace(c.name, std::move(outcome.image));
+      }
+    }
+    progress.end_render(record);
+    scene.renders.push_back(std::move(record));
+  }
+
+  std::map<std::string, Rendered> rendered;
+  for (const RenderRecord& r : scene.renders) {
+    const auto it = images.find(r.configuration);
+    rendered[r.configuration] = {&r, it == images.end() ? nullptr : &it->second};
+  }
+
+  // Error against the truth, for the error-versus-time table and plot (no thresholds: the
+  // figures only).
+  const auto truth = images.find("truth");
+  for (RenderRecord& r : scene.renders) {
+    const auto it = images.find(r.configuration);
+    if (r.configuration == "truth" || it == images.end() || truth == images.end() ||
+        !comparison_available()) {
+      continue;
+    }
+    r.error = compare_pair(truth->second, it->second, Thresholds{}).metrics;
+  }
+
+  for (const PairGate& gated : gate.pairs_for(entry.name)) {
+    PairRecord pair;
+    pair.a = canonical_name(gated.a, options.truth_bits);
+    pair.b = canonical_name(gated.b, options.truth_bits);
+    pair.thresholds = gated.thresholds;
+    pair.why = gated.why;
+    if (pair.a == pair.b) {
+      pair.reason = "both name the same configuration at truth precision " +
+                    std::to_string(options.truth_bits);
+    } else if (!settle_without_images(pair, rendered)) {
+      const std::string stem = pair.a + "--" + pair.b;
+      PairOutcome outcome = compare_pair(*rendered.at(pair.b).image, *rendered.at(pair.a).image,
+                                         pair.thresholds, out_path(stem + ".heat.png"),
+                                         out_path(stem + ".mask.png"));
+      pair.verdict = outcome.verdict;
+      pair.metrics = std::move(outcome.metrics);
+      pair.failures = std::move(outcome.failures);
+      pair.warnings = std::move(outcome.warnings);
+      pair.heatmap = folder + "/" + stem + ".heat.png";
+      pair.coverage_mask = folder + "/" + stem + ".mask.png";
+    }
+    scene.pairs.push_back(std::move(pair));
+  }
+  return scene;
+}
+
+}  // namespace
+
+std::string scene_folder(const std::string& scene) { return "scenes/" + scene; }
+
+int run_suite(const RunOptions& options) {
+  const Suite suite = discover_suite(options.suite_dir, options.gate_path);
+  std::vector<std::string> names;
+  for (const SuiteScene& s : suite.scenes) names.push_back(s.name);
+  const Gate gate = load_gate(suite.gate_path, names);
+  const std::vector<Configuration> configurations =
+      make_configurations(options.backends, options.truth_bits, options.commands);
+  check_required(options.require);
+  Shard shard;
+  if (!options.shard.empty()) shard = parse_shard(options.shard);
+  if (options.repeat < 1) throw model::InputError("--repeat", std::to_string(options.repeat), "must be ≥ 1");
+  const std::vector<SuiteScene> scenes = shard_scenes(suite.scenes, shard);
+  // Every scene of the shard is loaded and validated before anything is rendered.
+  std::vector<model::Scene> loaded;
+  for (const SuiteScene& s : scenes) loaded.push_back(model::load_scene(s.path));
+
+  std::error_code error;
+  fs::create_directories(options.out_dir, error);
+  if (error) throw model::IoError(options.out_dir + ": cannot create: " + error.message());
+
+  Summary summary;
+  summary.suite = options.suite_dir;
+  summary.gate = suite.gate_path;
+  summary.truth_bits = options.truth_bits;
+  summary.shard = options.shard.empty() ? "" : shard.text();
+  for (const Configuration& c : configurations) summary.configurations.push_back({c.name, c.label});
+
+  Progress progress(options.progress, scenes.size() * configurations.size());
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    progress.start_scene(i, scenes.size(), scenes[i].name);
+    summary.scenes.push_back(run_scene(scenes[i], loaded[i], configurations, gate, options, progress));
+  }
+  progress.finish();
+  tally(summary);
+  write_reports(options.out_dir, summary, options.plot);
+  return summary.exit_code;
+}
+
+}  // namespace shadeproof::harness
