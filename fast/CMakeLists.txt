@@ -7,6 +7,7 @@ add_library(shadeproof_fast STATIC
   src/triangle_setup.cpp
   src/binning.cpp
   src/render.cc
+  src/test_hooks.cc
   src/fast_renderer.cpp)
 add_library(shadeproof::fast ALIAS shadeproof_fast)
 target_include_directories(shadeproof_fast PUBLIC include PRIVATE src)

@@ -49,15 +49,41 @@ HWY_INLINE V3<D> Select3(hn::Mask<D> m, const V3<D>& yes, const V3<D>& no) {
           hn::IfThenElse(m, yes.z, no.z)};
 }
 
+// The exact rounding error a·b − fl(a·b) of a product p = fl(a·b). With a fused
+// multiply-add it is one FMA; targets without one (SSSE3, SSE4, the scalar fallback:
+// HWY_NATIVE_FMA = 0, where MulAdd rounds twice) use Veltkamp's split into 12-bit halves and
+// Dekker's exact sum of the partial products. Exact for |a·b| < 2¹⁰⁰, no underflow.
+template <class D>
+HWY_INLINE VF<D> ProductError(VF<D> a, VF<D> b, VF<D> p) {
+#if HWY_NATIVE_FMA
+  return hn::MulSub(a, b, p);
+#else
+  const D d;
+  const VF<D> split = hn::Set(d, 4097.0f);  // 2¹² + 1
+  const VF<D> ca = hn::Mul(split, a), cb = hn::Mul(split, b);
+  const VF<D> a_hi = hn::Sub(ca, hn::Sub(ca, a)), a_lo = hn::Sub(a, a_hi);
+  const VF<D> b_hi = hn::Sub(cb, hn::Sub(cb, b)), b_lo = hn::Sub(b, b_hi);
+  const VF<D> e = hn::Add(hn::Add(hn::Sub(hn::Mul(a_hi, b_hi), p), hn::Mul(a_hi, b_lo)),
+                          hn::Mul(a_lo, b_hi));
+  return hn::Add(e, hn::Mul(a_lo, b_lo));
+#endif
+}
+
 // a·b − c·d by Kahan's FMA algorithm: the rounding error of c·d is recovered exactly and
 // added back. Any finite inputs without overflow; max 1.5 ulp (Jeannerod, Louvet, Muller
-// 2013; pbrt-v4 DifferenceOfProducts).
+// 2013; pbrt-v4 DifferenceOfProducts). Without a native FMA both products' errors are
+// recovered by ProductError instead: (a·b − c·d) = (p1 − p2) + (e1 − e2), ≤ 2 ulp.
 template <class D>
 HWY_INLINE VF<D> DifferenceOfProducts(VF<D> a, VF<D> b, VF<D> c, VF<D> d) {
+#if HWY_NATIVE_FMA
   const VF<D> cd = hn::Mul(c, d);
   const VF<D> dop = hn::MulSub(a, b, cd);
   const VF<D> err = hn::NegMulAdd(c, d, cd);
   return hn::Add(dop, err);
+#else
+  const VF<D> p1 = hn::Mul(a, b), p2 = hn::Mul(c, d);
+  return hn::Add(hn::Sub(p1, p2), hn::Sub(ProductError<D>(a, b, p1), ProductError<D>(c, d, p2)));
+#endif
 }
 
 // a·b = ax·bx + ay·by + az·bz by two FMAs. Finite inputs; relative error ≤ 3 ulp of
@@ -172,7 +198,7 @@ HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, float n) {
   if constexpr (kAccurate) {
     const VF<D> l = hn::Log1p(d, hn::Neg(safe));
     const VF<D> yh = hn::Mul(vn, l);
-    const VF<D> yl = hn::MulSub(vn, l, yh);  // the exact rounding error of n·l
+    const VF<D> yl = ProductError<D>(vn, l, yh);  // the exact rounding error of n·l
     const VF<D> e = hn::Exp(d, yh);
     return hn::IfThenElseZero(positive, hn::MulAdd(e, yl, e));
   } else {

@@ -3,7 +3,8 @@
 add_executable(fast_tests
   raster_test.cpp
   shading_test.cpp
-  targets_test.cpp)
+  targets_test.cpp
+  hooks_test.cpp)
 target_include_directories(fast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fast_tests PRIVATE shadeproof::fast shadeproof::model GTest::gtest_main
   shadeproof::warnings)
