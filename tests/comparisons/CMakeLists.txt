@@ -7,3 +7,7 @@ if(TARGET shadeproof::compare)
   target_link_libraries(comparisons_tests PRIVATE shadeproof::compare)
 endif()
 gtest_discover_tests(comparisons_tests DISCOVERY_TIMEOUT 30)
+# The command-line test runs the `shadeproof` executable.
+target_link_libraries(comparisons_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(comparisons_tests PRIVATE SHADEPROOF_CLI="$<TARGET_FILE:shadeproof>")
+add_dependencies(comparisons_tests shadeproof)

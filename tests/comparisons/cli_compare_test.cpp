@@ -1,0 +1,134 @@
+// `shadeproof compare` end to end: exit codes, messages and the files it writes.
+#include "compare_test_support.hpp"
+#include "shadeproof/model/image.hpp"
+#include "shadeproof/model/png_io.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace shadeproof;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun shadeproof_compare(const std::string& arguments) {
+  CliRun run;
+  const std::string command = std::string(SHADEPROOF_CLI) + " compare " + arguments + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) run.output += buffer;
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+struct CliCompare : ::testing::Test {
+  fs::path dir;
+  std::string a, b, same, small, missing_coverage;
+  void SetUp() override {
+    dir = fs::path(testing::TempDir()) /
+          ("shadeproof_cli_" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    model::Image ia = test::flat_image(8, 6, 0.5f, 0.25f, 0.125f, 1);
+    model::Image ib = ia;
+    ib.r[ib.index(3, 2)] = 0.5f + 1e-5f;  // one pixel over 1e-6
+    a = (dir / "a.exr").string();
+    b = (dir / "b.exr").string();
+    same = (dir / "same.exr").string();
+    small = (dir / "small.exr").string();
+    missing_coverage = (dir / "hole.exr").string();
+    model::write_exr(a, ia);
+    model::write_exr(b, ib);
+    model::write_exr(same, ia);
+    model::write_exr(small, test::flat_image(4, 4, 0.5f, 0.25f, 0.125f, 1));
+    model::Image hole = ia;
+    hole.coverage[5] = 0.0f;
+    hole.id[5] = 0;
+    model::write_exr(missing_coverage, hole);
+  }
+};
+
+TEST_F(CliCompare, IdenticalImagesPass) {
+  const CliRun run = shadeproof_compare(a + " " + same);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("Mean error = 0"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.substr(run.output.size() - 5), "PASS\n") << run.output;
+}
+
+TEST_F(CliCompare, FailureExitsOneAndWarningZero) {
+  const CliRun fail = shadeproof_compare(a + " " + b);
+  EXPECT_EQ(fail.exit_code, 1) << fail.output;
+  EXPECT_NE(fail.output.find("@ (3, 2, R)"), std::string::npos) << fail.output;
+  EXPECT_NE(fail.output.find("FAILURE"), std::string::npos) << fail.output;
+  const CliRun warn = shadeproof_compare(a + " " + b + " --fail 1e-3 --warn 1e-6");
+  EXPECT_EQ(warn.exit_code, 0) << warn.output;
+  EXPECT_NE(warn.output.find("WARNING"), std::string::npos) << warn.output;
+  const CliRun allowed = shadeproof_compare(a + " " + b + " --allow-failures 1 --warn 1");
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  const CliRun ulp = shadeproof_compare(a + " " + b + " --fail 0 --fail-ulp 200 --warn 1");
+  EXPECT_EQ(ulp.exit_code, 0) << ulp.output;  // 1e-5 at 0.5 is 167 ulps
+  const CliRun ulp_fail = shadeproof_compare(a + " " + b + " --fail 0 --fail-ulp 100");
+  EXPECT_EQ(ulp_fail.exit_code, 1) << ulp_fail.output;
+}
+
+TEST_F(CliCompare, CoverageDifferenceFailsUnlessIgnored) {
+  const CliRun run = shadeproof_compare(a + " " + missing_coverage + " --fail 1 --warn 1");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("1 pixels in A only"), std::string::npos) << run.output;
+  EXPECT_EQ(shadeproof_compare(a + " " + missing_coverage + " --ignore-coverage").exit_code, 0);
+}
+
+TEST_F(CliCompare, BadInputExitsTwoNamingTheFile) {
+  const CliRun size = shadeproof_compare(a + " " + small);
+  EXPECT_EQ(size.exit_code, 2) << size.output;
+  EXPECT_NE(size.output.find(small), std::string::npos) << size.output;
+  EXPECT_NE(size.output.find("4x4 differs from 8x6"), std::string::npos) << size.output;
+  const std::string nowhere = (dir / "nowhere.exr").string();
+  const CliRun missing = shadeproof_compare(a + " " + nowhere);
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find(nowhere), std::string::npos) << missing.output;
+  const std::string text = (dir / "text.exr").string();
+  std::ofstream(text) << "hello";
+  const CliRun garbage = shadeproof_compare(text + " " + a);
+  EXPECT_EQ(garbage.exit_code, 2) << garbage.output;
+  EXPECT_NE(garbage.output.find("neither an OpenEXR nor a PNG"), std::string::npos);
+  EXPECT_EQ(shadeproof_compare(a + " " + b + " --failpercent 200").exit_code, 2);
+  EXPECT_EQ(shadeproof_compare(a).exit_code, 2);
+}
+
+TEST_F(CliCompare, WritesJsonDiffHeatmapAndMask) {
+  const std::string json = (dir / "r.json").string(), diff = (dir / "d.exr").string();
+  const std::string heat = (dir / "h.png").string(), mask = (dir / "m.png").string();
+  const CliRun run = shadeproof_compare(a + " " + missing_coverage + " --json " + json + " --diff " +
+                                     diff + " --heatmap " + heat + " --mask " + mask);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_EQ(report["verdict"], "FAILURE");
+  EXPECT_EQ(report["coverage"]["only_a"], 1);
+  EXPECT_EQ(report["colour"]["compared_pixels"], 47);
+  EXPECT_EQ(report["thresholds"]["fail"], 1e-6);
+  const model::Image d = model::read_exr(diff);
+  EXPECT_EQ(d.width, 8);
+  EXPECT_EQ(d.coverage[5], 0.0f);  // not compared
+  EXPECT_EQ(d.id[5], 2u);          // PixelClass::kOnlyA
+  const model::Image m = model::read_png(mask, model::PngEncoding::kLinear);
+  EXPECT_EQ(m.r[5], 128.0f / 255.0f);  // red, half intensity: an edge pixel
+  EXPECT_EQ(m.b[5], 0.0f);
+  EXPECT_EQ(model::read_png(heat, model::PngEncoding::kLinear).height, 6);
+}
+
+}  // namespace
