@@ -1,0 +1,203 @@
+// `shadeproof run` end to end on a tiny suite written here: exit codes, skipped scenes,
+// JUnit well-formed, report.html's links, shards merged equal to the whole run.
+#if __has_include("shadeproof/harness/runner.hpp")
+#include "shadeproof/harness/runner.hpp"
+
+#include "harness/harness_test_util.hpp"
+#include "shadeproof/harness/command_backend.hpp"
+#include "shadeproof/harness/merge.hpp"
+#include "shadeproof/harness/pair_compare.hpp"
+#include "shadeproof/harness/summary_json.hpp"
+#include "shadeproof/model/errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+namespace shadeproof::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string gate_comparing(const std::string& fail) {
+  return R"({"version": 1, "why": "test", "default": {"why": "constant images", "pairs": [
+    {"a": "cmd-near", "b": "cmd-half", "fail": )" + fail + R"(, "why": "one ulp apart"}]}})";
+}
+
+RunOptions options_for(const fs::path& suite, const fs::path& out) {
+  RunOptions o;
+  o.suite_dir = suite.string();
+  o.out_dir = out.string();
+  o.backends = {"truth"};
+  o.commands = {testing::constant_backend("half", "0.5"),
+                testing::constant_backend("near", "0.50000006")};
+  o.plot = false;
+  o.progress = false;
+  return o;
+}
+
+class HarnessRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!comparison_available()) GTEST_SKIP() << "no comparison library in this build";
+    dir_ = testing::make_temp_dir("run");
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST_F(HarnessRun, PassesThenFailsWhenTheThresholdIsZero) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("1e-6"));
+  EXPECT_EQ(run_suite(options_for(suite, dir_ / "pass")), model::kExitOk);
+  const Summary pass = read_summary((dir_ / "pass" / "summary.json").string());
+  EXPECT_EQ(pass.totals.scenes, 3);
+  EXPECT_EQ(pass.totals.passed, 2);
+  EXPECT_EQ(pass.totals.skipped, 1);  // gamma_trace: the renderer refuses "trace"
+  EXPECT_EQ(pass.totals.failed, 0);
+  const PairRecord& skipped = pass.scenes[2].pairs[0];
+  EXPECT_EQ(pass.scenes[2].name, "gamma_trace");
+  EXPECT_EQ(skipped.verdict, Verdict::skipped);
+  EXPECT_NE(skipped.reason.find("cannot trace rays"), std::string::npos) << skipped.reason;
+
+  testing::write_tiny_suite(suite, gate_comparing("0"));
+  EXPECT_EQ(run_suite(options_for(suite, dir_ / "fail")), model::kExitFail);
+  const Summary fail = read_summary((dir_ / "fail" / "summary.json").string());
+  EXPECT_EQ(fail.totals.failed, 2);
+  const PairRecord& failed = fail.scenes[0].pairs[0];
+  EXPECT_EQ(failed.verdict, Verdict::fail);
+  EXPECT_FLOAT_EQ(static_cast<float>(failed.metrics.at("max_abs")), 0.50000006f - 0.5f);
+  EXPECT_FALSE(failed.failures.empty());
+}
+
+TEST_F(HarnessRun, BadInputAndMissingRequiredBackend) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("1e-6"));
+  RunOptions o = options_for(suite, dir_ / "out");
+  o.require = {"povray"};  // not in this build
+  EXPECT_THROW(run_suite(o), model::BackendUnavailable);
+  o.require = {"nonsense"};
+  EXPECT_THROW(run_suite(o), model::InputError);
+  o.require.clear();
+  o.shard = "3/2";
+  EXPECT_THROW(run_suite(o), model::InputError);
+  o.shard.clear();
+  write_text_file((suite / "gate.json").string(), R"({"version": 1})");
+  EXPECT_THROW(run_suite(o), model::InputError);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));  // refused before rendering
+}
+
+// Every src= and href= of report.html that is not an anchor names a file that exists.
+TEST_F(HarnessRun, ReportHtmlLinksExistAndNameEveryScene) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("0"));
+  run_suite(options_for(suite, dir_ / "out"));
+  const std::string html = read_text_file((dir_ / "out" / "report.html").string());
+  const std::regex link(R"((src|href)="([^"]*)\")");
+  int links = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), link); it != std::sregex_iterator(); ++it) {
+    const std::string target = (*it)[2];
+    if (target.rfind('#', 0) == 0) continue;
+    EXPECT_EQ(target.find(':'), std::string::npos) << "not relative: " << target;
+    std::string path;  // percent-decoded
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      if (target[i] == '%' && i + 2 < target.size()) {
+        path += static_cast<char>(std::stoi(target.substr(i + 1, 2), nullptr, 16));
+        i += 2;
+      } else {
+        path += target[i];
+      }
+    }
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "out" / path)) << "broken link: " << target;
+    ++links;
+  }
+  // At least the two cmd previews of the two scenes they render, a heatmap and a mask per
+  // compared pair, and the scale (the truth's previews come on top when the reference is built).
+  EXPECT_GE(links, 2 * 2 + 2 * 2 + 1);
+  for (const char* scene : {"alpha_flat", "beta_phong", "gamma_trace"}) {
+    EXPECT_NE(html.find("id=\"scene-" + std::string(scene) + "\""), std::string::npos) << scene;
+  }
+}
+
+// junit.xml parses as XML (Python's xml.etree) with one testcase per scene and pair.
+TEST_F(HarnessRun, JunitIsWellFormedWithOneCasePerPair) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("0"));
+  run_suite(options_for(suite, dir_ / "out"));
+  const std::string check =
+      "import sys, xml.etree.ElementTree as E\n"
+      "r = E.parse(sys.argv[1]).getroot()\n"
+      "cases = r.findall('./testsuite/testcase')\n"
+      "f = sum(1 for c in cases if c.find('failure') is not None)\n"
+      "s = sum(1 for c in cases if c.find('skipped') is not None)\n"
+      "sys.exit(0 if (len(cases), f, s) == (3, 2, 1) and r.get('failures') == '2' else 1)\n";
+  const auto r = run_command({testing::python3(), "-c", check, (dir_ / "out" / "junit.xml").string()}, 60);
+  EXPECT_TRUE(r.started) << r.error;
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+}
+
+// Timings and the shard bookkeeping differ between runs; nothing else may.
+std::string without_timings(Summary s) {
+  s.shard.clear();
+  s.merged_from.clear();
+  for (SceneRecord& scene : s.scenes) {
+    for (RenderRecord& r : scene.renders) r.timing = {};
+  }
+  return summary_to_json(s);
+}
+
+TEST_F(HarnessRun, MergedShardsEqualTheWholeRun) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("0"));
+  RunOptions o = options_for(suite, dir_ / "whole");
+  EXPECT_EQ(run_suite(o), model::kExitFail);
+  o.out_dir = (dir_ / "s1").string();
+  o.shard = "1/2";
+  run_suite(o);
+  o.out_dir = (dir_ / "s2").string();
+  o.shard = "2/2";
+  run_suite(o);
+  EXPECT_EQ(read_summary((dir_ / "s1" / "summary.json").string()).scenes.size(), 2u);
+  EXPECT_EQ(merge_reports({(dir_ / "s1").string(), (dir_ / "s2").string()},
+                          (dir_ / "merged").string(), false),
+            model::kExitFail);
+  const Summary whole = read_summary((dir_ / "whole" / "summary.json").string());
+  const Summary merged = read_summary((dir_ / "merged" / "summary.json").string());
+  EXPECT_EQ(merged.merged_from.size(), 2u);
+  EXPECT_EQ(without_timings(merged), without_timings(whole));
+  for (const auto& scene : merged.scenes) {
+    for (const auto& r : scene.renders) {
+      if (!r.preview.empty()) EXPECT_TRUE(fs::exists(dir_ / "merged" / r.preview)) << r.preview;
+    }
+  }
+  // The same shard twice is refused: a scene would be counted twice.
+  EXPECT_THROW(merge_reports({(dir_ / "s1").string(), (dir_ / "s1").string()},
+                             (dir_ / "twice").string(), false),
+               model::InputError);
+}
+
+// The plot comes from matplotlib or not at all: without a working interpreter the report
+// says why and no image is left behind.
+TEST_F(HarnessRun, PlotIsMadeOrItsAbsenceExplained) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("1e-6"));
+  RunOptions o = options_for(suite, dir_ / "plot");
+  o.plot = true;
+  run_suite(o);
+  const Summary s = read_summary((dir_ / "plot" / "summary.json").string());
+  if (s.plot.empty()) {
+    EXPECT_FALSE(s.plot_message.empty());
+  } else {
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "plot" / s.plot));
+  }
+  setenv("SHADEPROOF_PYTHON", "/nonexistent/python3", 1);
+  o.out_dir = (dir_ / "noplot").string();
+  run_suite(o);
+  unsetenv("SHADEPROOF_PYTHON");
+  const Summary none = read_summary((dir_ / "noplot" / "summary.json").string());
+  EXPECT_TRUE(none.plot.empty());
+  EXPECT_NE(none.plot_message.find("/nonexistent/python3"), std::string::npos) << none.plot_message;
+  EXPECT_FALSE(fs::exists(dir_ / "noplot" / "error_time.png"));
+  const std::string md = read_text_file((dir_ / "noplot" / "report.md").string());
+  EXPECT_NE(md.find("No error-versus-time plot"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shadeproof::harness
+#endif
