@@ -49,7 +49,8 @@ std::vector<float> heatmap_values(const model::Image& a, const model::Image& b,
     double e = 0.0;
     bool nan = false;
     for (auto plane : {&model::Image::r, &model::Image::g, &model::Image::b}) {
-      const double d = std::abs(static_cast<double>((a.*plane)[i]) - static_cast<double>((b.*plane)[i]));
+      const double d =
+          std::abs(static_cast<double>((a.*plane)[i]) - static_cast<double>((b.*plane)[i]));
       if (std::isnan(d)) nan = true;
       e = std::max(e, d);
     }

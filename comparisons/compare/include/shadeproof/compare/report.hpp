@@ -12,7 +12,8 @@ namespace shadeproof::compare {
 
 // Everything in the Comparison except the per-pixel mask, with the thresholds used and the
 // definitions of the relative errors. Non-finite numbers are written as the strings "inf",
-// "-inf", "nan" (JSON has no such numbers). The keys are those of report.cpp; numbers as in comparison.hpp.
+// "-inf", "nan" (JSON has no such numbers). The keys are those of report.cpp; the numbers
+// are defined in comparison.hpp.
 nlohmann::json to_json(const Comparison& comparison, const std::string& path_a,
                        const std::string& path_b);
 
