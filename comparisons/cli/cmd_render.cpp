@@ -10,6 +10,9 @@
 #if SHADEPROOF_HAVE_FAST
 #include "shadeproof/fast/fast_renderer.hpp"
 #endif
+#if SHADEPROOF_HAVE_POVRAY
+#include "shadeproof/povray/povray_backend.hpp"
+#endif
 
 #include <unistd.h>
 
@@ -37,6 +40,8 @@ struct RenderArgs {
   std::string mode = "accurate";
   std::string target = "auto";
   std::uint64_t max_pixels = model::LoadOptions{}.max_pixels;
+  std::string povray = "povray";
+  double timeout = 120.0;
   bool quiet = false;
 };
 
@@ -156,19 +161,45 @@ model::Image render_fast(const model::Scene& scene, const RenderArgs& args,
 }
 #endif
 
+#if SHADEPROOF_HAVE_POVRAY
+model::Image render_povray(const model::Scene& scene, const RenderArgs& args,
+                           std::ostream& log_out) {
+  povray::Options options;
+  options.executable = args.povray;
+  options.timeout_seconds = args.timeout;
+  povray::Log log;
+  model::Image image = povray::render(scene, options, &log);
+  log_out << "povray: " << log.version << ", " << log.output_format << ", " << log.seconds
+          << " s\n";
+  for (const auto& term : log.terms) {
+    if (term.fidelity == povray::Fidelity::approximate)
+      log_out << "  approximate: " << term.term << " (" << term.why << ")\n";
+  }
+  image.metadata["shadeproof:backend"] = "povray";
+  image.metadata["shadeproof:visibility"] = "raycast";
+  image.metadata["shadeproof:seconds"] = std::to_string(log.seconds);
+  return image;
+}
+#endif
+
 int run_render(const RenderArgs& args, CLI::App& command) {
   const bool reference_only = command.count("--precision") + command.count("--visibility") +
                                   command.count("--inputs") + command.count("--certify") +
                                   command.count("--certify-samples") >
                               0;
   const bool fast_only = command.count("--mode") + command.count("--target") > 0;
-  if (args.backend == "fast" && reference_only) {
+  const bool povray_only = command.count("--povray") + command.count("--timeout") > 0;
+  if (args.backend != "reference" && reference_only) {
     std::cerr << "error: --precision, --visibility, --inputs and --certify belong to the "
                  "reference backend\n";
     return model::kExitBadInput;
   }
-  if (args.backend == "reference" && fast_only) {
+  if (args.backend != "fast" && fast_only) {
     std::cerr << "error: --mode and --target belong to the fast backend\n";
+    return model::kExitBadInput;
+  }
+  if (args.backend != "povray" && povray_only) {
+    std::cerr << "error: --povray and --timeout belong to the povray backend\n";
     return model::kExitBadInput;
   }
 
@@ -191,11 +222,18 @@ int run_render(const RenderArgs& args, CLI::App& command) {
     std::cerr << "error: this build has no reference backend\n";
     return model::kExitUnavailable;
 #endif
-  } else {
+  } else if (args.backend == "fast") {
 #if SHADEPROOF_HAVE_FAST
     image = render_fast(scene, args, log_out);
 #else
     std::cerr << "error: this build has no fast backend\n";
+    return model::kExitUnavailable;
+#endif
+  } else {
+#if SHADEPROOF_HAVE_POVRAY
+    image = render_povray(scene, args, log_out);
+#else
+    std::cerr << "error: this build has no povray backend\n";
     return model::kExitUnavailable;
 #endif
   }
@@ -220,8 +258,9 @@ Runner setup(CLI::App& app) {
   command->add_option("-o,--output", args->output, "Output EXR file")->required();
   command
       ->add_option("--backend", args->backend,
-                   "reference: the high-precision oracle; fast: the SIMD rasterizer")
-      ->check(CLI::IsMember({"reference", "fast"}))
+                   "reference: the high-precision oracle; fast: the SIMD rasterizer; "
+                   "povray: POV-Ray 3.7 (an independent ray tracer)")
+      ->check(CLI::IsMember({"reference", "fast", "povray"}))
       ->capture_default_str();
   command
       ->add_option("--precision", args->precision,
@@ -256,6 +295,11 @@ Runner setup(CLI::App& app) {
       ->add_option("--target", args->target,
                    "fast: SIMD target (auto = best this CPU supports)")
       ->check(CLI::IsMember({"auto", "avx3", "avx2", "sse4", "scalar"}))
+      ->capture_default_str();
+  command->add_option("--povray", args->povray, "povray: the POV-Ray executable")
+      ->capture_default_str();
+  command->add_option("--timeout", args->timeout, "povray: seconds before it is killed")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_option("--threads", args->threads, "Worker threads, 0 = all cores")
       ->check(CLI::Range(0, 1024))
