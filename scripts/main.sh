@@ -1,19 +1,15 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and render the standard suite
-# (comparisons/scenes/) with the reference renderer into ./out/reference/.
+# The main job: install what is missing, build, then run the standard suite
+# (comparisons/scenes/) with every backend of this build, compare, time and gate it, and write
+# the reports into ./out/run/ (report.html, report.md, summary.json, junit.xml).
+# Exit code: that of `shadeproof run` (0 gate passed, 1 a gate failed, 2 bad input, 3 a
+# required backend unavailable). Extra arguments go to `shadeproof run`.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="${SHADEPROOF_BUILD_DIR:-$root/build}"
-out="${SHADEPROOF_OUT:-$root/out}"
+out="${SHADEPROOF_OUT:-$root/out/run}"
 bash "$root/scripts/build.sh"
-mkdir -p "$out/reference"
 status=0
-for scene in "$root"/comparisons/scenes/*.json; do
-  name=$(basename "$scene" .json)
-  if ! "$build/shadeproof" render --backend reference "$scene" -o "$out/reference/$name.exr"; then
-    echo "main: $name failed" >&2
-    status=1
-  fi
-done
-echo "main: reference images in $out/reference/"
+"$build/shadeproof" run --suite "$root/comparisons/scenes" --out "$out" "$@" || status=$?
+echo "main: report in $out/report.html (summary: $out/report.md)"
 exit $status
