@@ -90,7 +90,11 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
   o.generic_kernel = generic;
   o.threads = static_cast<int>(state.range(0));
   Log log;
-  for (auto _ : state) benchmark::DoNotOptimize(render(scene, o, &log));
+  model::Image image;  // reused: the frame, not the allocation of its output, is measured
+  for (auto _ : state) {
+    render_into(scene, o, image, &log);
+    benchmark::DoNotOptimize(image.r.data());
+  }
   const double frames = static_cast<double>(state.iterations());
   state.counters["pixels/s"] = benchmark::Counter(static_cast<double>(log.covered_pixels) * frames,
                                                   benchmark::Counter::kIsRate);

@@ -26,6 +26,13 @@ const char* target_name(Target target) {
 }
 
 model::Image render(const model::Scene& scene, const Options& options, Log* log) {
+  model::Image image;
+  render_into(scene, options, image, log);
+  return image;
+}
+
+void render_into(const model::Scene& scene, const Options& options, model::Image& image,
+                 Log* log) {
   const auto start = std::chrono::steady_clock::now();
   const detail::Backend* backend = detail::backend_for(options.target);
   if (backend == nullptr)
@@ -39,7 +46,9 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
   detail::setup_triangles(frame);
   detail::bin_triangles(frame);
 
-  model::Image image(frame.width, frame.height);
+  if (image.width != frame.width || image.height != frame.height ||
+      image.pixel_count() != static_cast<std::size_t>(frame.width) * frame.height)
+    image.resize(frame.width, frame.height);
   detail::TileCounts counts;
   backend->render_tiles(frame, image, options.threads, &counts);
 
@@ -58,7 +67,6 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
     log->seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  return image;
 }
 
 }  // namespace shadeproof::fast

@@ -164,7 +164,8 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
   if (s.queued > 0) FlushQueue(f.draws[queued_draw], s);
 }
 
-// Copies the tile into the image: colour where covered, the background elsewhere.
+// Writes every channel of the tile's pixels: colour where covered, the background elsewhere
+// (so an image can be reused from frame to frame, render_into).
 inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScratch& s,
                       model::Image& image, detail::TileCounts& counts) {
   for (int y = r.y0; y <= r.y1; ++y) {
@@ -175,7 +176,10 @@ inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScrat
         image.r[o] = f.background[0];
         image.g[o] = f.background[1];
         image.b[o] = f.background[2];
-        continue;  // coverage 0, id 0 and depth +inf are the Image's defaults
+        image.coverage[o] = 0.0f;
+        image.id[o] = 0;
+        image.depth[o] = std::numeric_limits<float>::infinity();
+        continue;
       }
       image.r[o] = s.rgb[0][i];
       image.g[o] = s.rgb[1][i];

@@ -117,7 +117,7 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(StandardScenes, Agreement, ::testing::ValuesIn(standard_scenes()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& param_info) { return param_info.param; });
 
 }  // namespace
 }  // namespace shadeproof::fast

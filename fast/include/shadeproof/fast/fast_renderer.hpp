@@ -42,6 +42,11 @@ struct Log {
 // Throws model::NotExpressible naming what the scene lacks (analytic spheres, `trace`), or
 // when the requested target is not supported by this CPU.
 model::Image render(const model::Scene& scene, const Options& options, Log* log = nullptr);
+// The same into an existing image, whose buffers are reused when its size already matches
+// (every pixel and channel is written; metadata is left alone). For repeated frames, where a
+// fresh 1080p image costs its page faults on every call.
+void render_into(const model::Scene& scene, const Options& options, model::Image& image,
+                 Log* log = nullptr);
 
 // The targets this build can run on this CPU, best first (always ends with scalar).
 std::vector<Target> supported_targets();
