@@ -7,6 +7,8 @@
 #include "shadeproof/compare/report.hpp"
 #include "shadeproof/model/errors.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <unistd.h>
 
 #include <cstdio>
@@ -81,6 +83,26 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   return comparison.verdict == compare::Verdict::kFailure ? model::kExitFail : model::kExitOk;
 }
 
+// A colour threshold: a number ≥ 0, or inf. NaN would make every comparison pass.
+const CLI::Validator kThreshold(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || std::isnan(value) || value < 0)
+        return "must be a number >= 0 or inf, got '" + text + "'";
+      return {};
+    },
+    "THRESHOLD");
+
+// A count: a whole number ≥ 0 (an unsigned option would silently wrap -1 around).
+const CLI::Validator kCount(
+    [](std::string& text) -> std::string {
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        return "must be a whole number >= 0, got '" + text + "'";
+      return {};
+    },
+    "COUNT");
+
 Runner setup(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* command = app.add_subcommand(
@@ -92,29 +114,31 @@ Runner setup(CLI::App& app) {
   command->add_option("a", args->a, "Reference image (A)")->required();
   command->add_option("b", args->b, "Image under test (B)")->required();
   command->add_option("--fail", t.fail, "Failure absolute difference threshold")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(kThreshold);
   command->add_option("--failrelative", t.fail_relative,
                       "Failure relative threshold, |a-b|/((|a|+|b|)/2)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(kThreshold);
   command->add_option("--failpercent", t.fail_percent, "Allow this percentage of failures")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   command->add_option("--hardfail", t.hard_fail, "Fail if any one value exceeds this error")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(kThreshold);
   command->add_option("--fail-ulp", args->fail_ulp,
-                      "Also require more than this many ULPs for a value to fail (default: none)");
+                      "Also require more than this many ULPs for a value to fail (default: none)")
+      ->check(kCount);
   command->add_option("--allow-failures,--allowfailures", t.allow_failures,
                       "OK for this number of pixels to fail by any amount")
-      ->capture_default_str();
+      ->capture_default_str()->check(kCount);
   command->add_option("--warn", t.warn, "Warning absolute difference threshold")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(kThreshold);
   command->add_option("--warnrelative", t.warn_relative, "Warning relative threshold")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(kThreshold);
   command->add_option("--warnpercent", t.warn_percent, "Allow this percentage of warnings")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   command->add_option("--hardwarn", t.hard_warn, "Warn if any one value exceeds this error")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(kThreshold);
   command->add_option("--warn-ulp", args->warn_ulp,
-                      "Also require more than this many ULPs for a value to warn (default: none)");
+                      "Also require more than this many ULPs for a value to warn (default: none)")
+      ->check(kCount);
   command->add_flag("--ignore-coverage", t.ignore_coverage,
                     "Report coverage differences without failing on them");
   command->add_option("--json", args->json, "Write the full report as JSON");

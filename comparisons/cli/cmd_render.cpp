@@ -139,8 +139,8 @@ model::Image render_fast(const model::Scene& scene, const RenderArgs& args,
   options.mode = args.mode == "fast" ? fast::Mode::fast : fast::Mode::accurate;
   static const std::map<std::string, fast::Target> targets = {
       {"auto", fast::Target::automatic}, {"avx3", fast::Target::avx3},
-      {"avx2", fast::Target::avx2},      {"sse4", fast::Target::sse4},
-      {"scalar", fast::Target::scalar}};
+        {"avx2", fast::Target::avx2},      {"sse4", fast::Target::sse4},
+      {"ssse3", fast::Target::ssse3},    {"scalar", fast::Target::scalar}};
   options.target = targets.at(args.target);
   options.threads = args.threads;
   fast::Log log;
@@ -212,7 +212,8 @@ int run_render(const RenderArgs& args, CLI::App& command) {
               << " zero-area triangles skipped in the scene's meshes\n";
   }
 
-  std::ostream& log_out = std::cerr;
+  std::ostringstream discarded;  // -q: the log goes nowhere, errors still to stderr
+  std::ostream& log_out = args.quiet ? static_cast<std::ostream&>(discarded) : std::cerr;
   int exit_code = model::kExitOk;
   model::Image image;
   if (args.backend == "reference") {
@@ -294,7 +295,7 @@ Runner setup(CLI::App& app) {
   command
       ->add_option("--target", args->target,
                    "fast: SIMD target (auto = best this CPU supports)")
-      ->check(CLI::IsMember({"auto", "avx3", "avx2", "sse4", "scalar"}))
+      ->check(CLI::IsMember({"auto", "avx3", "avx2", "sse4", "ssse3", "scalar"}))
       ->capture_default_str();
   command->add_option("--povray", args->povray, "povray: the POV-Ray executable")
       ->capture_default_str();

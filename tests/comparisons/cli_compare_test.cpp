@@ -132,3 +132,21 @@ TEST_F(CliCompare, WritesJsonDiffHeatmapAndMask) {
 }
 
 }  // namespace
+
+namespace {
+
+// A NaN threshold would make every comparison pass and a negative count would wrap around
+// to "allow everything": both are usage errors. inf (the default of --hardfail) is accepted.
+TEST_F(CliCompare, ThresholdsRefuseNanAndNegativeValuesAndAcceptInf) {
+  for (const char* option : {"--fail nan", "--warn nan", "--hardfail nan", "--fail -1",
+                             "--failrelative -0.5", "--allow-failures -1", "--fail-ulp -3",
+                             "--warn-ulp x"}) {
+    const CliRun run = shadeproof_compare(a + " " + b + " " + option);
+    EXPECT_EQ(run.exit_code, 2) << option << ": " << run.output;
+    EXPECT_NE(run.output.find("must be"), std::string::npos) << option << ": " << run.output;
+  }
+  EXPECT_EQ(shadeproof_compare(a + " " + same + " --hardfail inf").exit_code, 0);
+  EXPECT_EQ(shadeproof_compare(a + " " + b + " --fail 1e-6 --hardfail inf").exit_code, 1);
+}
+
+}  // namespace

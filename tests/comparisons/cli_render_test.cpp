@@ -1,0 +1,133 @@
+// `shadeproof render` end to end: every refused scene gives exit code 2, a message naming the
+// file, and no output; backends that cannot express a scene give 4; a missing one gives 3.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "shadeproof/model/image.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRoot = fs::path(__FILE__).parent_path().parent_path().parent_path();
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun shadeproof_render(const std::string& arguments) {
+  CliRun run;
+  const std::string command = std::string(SHADEPROOF_CLI) + " render " + arguments + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) run.output += buffer;
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("shadeproof_cli_render_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The loader's refusal fixtures (tests/model/data/bad): the same files through the CLI.
+TEST(CliRender, EveryRefusedSceneExitsTwoNamesTheFileAndWritesNothing) {
+  const fs::path bad = kRoot / "tests/model/data/bad";
+  std::vector<fs::path> scenes;
+  for (const auto& entry : fs::directory_iterator(bad))
+    if (entry.path().extension() == ".json") scenes.push_back(entry.path());
+  ASSERT_GE(scenes.size(), 40u) << "the refusal fixtures moved: " << bad;
+  const fs::path dir = fresh_dir("refused");
+  for (const fs::path& scene : scenes) {
+    const fs::path out = dir / (scene.stem().string() + ".exr");
+    const CliRun run = shadeproof_render(quoted(scene) + " -o " + quoted(out));
+    EXPECT_EQ(run.exit_code, 2) << scene.filename() << ":\n" << run.output;
+    EXPECT_NE(run.output.find("error: "), std::string::npos) << scene.filename() << ": " << run.output;
+    // The message names the file that is wrong: the scene, or the OBJ it refers to.
+    const bool names_scene = run.output.find(scene.filename().string()) != std::string::npos;
+    const bool names_obj = run.output.find(".obj") != std::string::npos;
+    EXPECT_TRUE(names_scene || names_obj) << scene.filename() << ": " << run.output;
+  }
+  EXPECT_TRUE(fs::is_empty(dir)) << "a refused scene left a file in " << dir;
+}
+
+TEST(CliRender, PixelBudgetIsRefusedWithTheField) {
+  const fs::path dir = fresh_dir("budget");
+  const fs::path out = dir / "out.exr";
+  const CliRun run = shadeproof_render("--max-pixels 1000 " +
+                                       quoted(kRoot / "comparisons/scenes/phong_sphere.json") +
+                                       " -o " + quoted(out));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("phong_sphere.json"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("/camera"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliRender, UsageErrorsExitTwo) {
+  const fs::path scene = kRoot / "comparisons/scenes/phong_sphere.json";
+  EXPECT_EQ(shadeproof_render(quoted(scene)).exit_code, 2);  // no -o
+  EXPECT_EQ(shadeproof_render("--backend nonsense " + quoted(scene) + " -o /tmp/x.exr").exit_code, 2);
+  EXPECT_EQ(shadeproof_render("--backend fast --precision 64 " + quoted(scene) + " -o /tmp/x.exr")
+                .exit_code,
+            2);
+  EXPECT_EQ(shadeproof_render("/nonexistent/scene.json -o /tmp/x.exr").exit_code, 2);
+}
+
+TEST(CliRender, ReferenceWritesEveryChannelAndMetadata) {
+  const fs::path dir = fresh_dir("reference");
+  const fs::path out = dir / "flat_cube.exr";
+  const CliRun run = shadeproof_render(
+      "--precision 64 " + quoted(kRoot / "comparisons/scenes/flat_cube.json") + " -o " + quoted(out));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("long double (64 bits)"), std::string::npos) << run.output;
+  const shadeproof::model::Image image = shadeproof::model::read_exr(out.string());
+  EXPECT_EQ(image.width, 256);
+  EXPECT_EQ(image.metadata.at("shadeproof:backend"), "reference");
+  EXPECT_EQ(image.metadata.at("shadeproof:precision"), "64");
+  EXPECT_EQ(image.metadata.at("shadeproof:visibility"), "raster");
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < image.pixel_count(); ++i) {
+    if (image.coverage[i] == 1.0f) {
+      ++covered;
+      EXPECT_NE(image.id[i], 0u);
+    } else {
+      EXPECT_EQ(image.id[i], 0u);
+    }
+  }
+  EXPECT_GT(covered, 1000u);
+}
+
+TEST(CliRender, RasterOnlyBackendsRefuseAnalyticSpheresWithExitFour) {
+  const fs::path dir = fresh_dir("not_expressible");
+  const fs::path scene = kRoot / "comparisons/scenes/analytic_sphere.json";
+  const CliRun fast = shadeproof_render("--backend fast " + quoted(scene) + " -o " + quoted(dir / "f.exr"));
+  EXPECT_EQ(fast.exit_code, 4) << fast.output;
+  const CliRun raster = shadeproof_render("--visibility raster " + quoted(scene) + " -o " +
+                                          quoted(dir / "r.exr"));
+  EXPECT_EQ(raster.exit_code, 4) << raster.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(CliRender, MissingPovrayIsUnavailableNotAPass) {
+  const fs::path dir = fresh_dir("povray_missing");
+  const CliRun run = shadeproof_render(
+      "--backend povray --povray /nonexistent/povray " +
+      quoted(kRoot / "comparisons/scenes/analytic_sphere.json") + " -o " + quoted(dir / "p.exr"));
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+}  // namespace
