@@ -93,6 +93,32 @@ HWY_INLINE VF<D> Dot(const V3<D>& a, const V3<D>& b) {
   return hn::MulAdd(a.x, b.x, hn::MulAdd(a.y, b.y, hn::Mul(a.z, b.z)));
 }
 
+// x + y = s + e exactly, s = fl(x + y) (Knuth's TwoSum, branch-free): finite inputs, no
+// overflow. Exact on every target (additions only, round to nearest).
+template <class D>
+HWY_INLINE VF<D> TwoSumError(VF<D> x, VF<D> y, VF<D> s) {
+  const VF<D> yv = hn::Sub(s, x);
+  return hn::Add(hn::Sub(x, hn::Sub(s, yv)), hn::Sub(y, yv));
+}
+
+// a·b by Ogita, Rump and Oishi's Dot2 (2005): every product's rounding error recovered
+// (ProductError) and every partial sum's (TwoSumError), summed and added once, so the result
+// is as if formed in twice the working precision and rounded: ≤ 1 ulp of a·b + 2·2⁻⁴⁸·|a|·|b|.
+// This is the accurate mode's dot product where the result may cancel (N·L, N·V near
+// grazing: 20 ulp of |a||b| there would be hundreds of ulp of the result). Finite inputs,
+// |aᵢbᵢ| < 2¹⁰⁰.
+template <class D>
+HWY_INLINE VF<D> DotCompensated(const V3<D>& a, const V3<D>& b) {
+  const VF<D> px = hn::Mul(a.x, b.x), py = hn::Mul(a.y, b.y), pz = hn::Mul(a.z, b.z);
+  const VF<D> s1 = hn::Add(px, py);
+  const VF<D> s2 = hn::Add(s1, pz);
+  const VF<D> err = hn::Add(hn::Add(TwoSumError<D>(px, py, s1), TwoSumError<D>(s1, pz, s2)),
+                            hn::Add(hn::Add(ProductError<D>(a.x, b.x, px),
+                                            ProductError<D>(a.y, b.y, py)),
+                                    ProductError<D>(a.z, b.z, pz)));
+  return hn::Add(s2, err);
+}
+
 // a × b. Accurate: each component by DifferenceOfProducts (max 1.5 ulp); fast: one FMA
 // (unbounded relative error where the component cancels).
 template <bool kAccurate, class D>
@@ -176,6 +202,25 @@ HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
     if (length != nullptr) *length = hn::Mul(len2, inv);
     return Scale3<D>(inv, v);
   }
+}
+
+// The cosine of the angle between a and b, a·b/(|a||b|), from the vectors as given rather
+// than from their rounded unit vectors (whose per-component errors of ~1 ulp of 1 would be
+// an absolute error of ~1 ulp of 1 in a cosine near 0: the grazing light). Each vector is
+// scaled by a power of two (exact, as in Normalize), the dot product is DotCompensated, and
+// it is divided by the product of the correctly rounded lengths: ≤ 4 ulp of the cosine plus
+// 2·2⁻⁴⁸ for any finite a, b with normal largest components. A zero vector gives 0.
+template <class D>
+HWY_INLINE VF<D> CosineBetween(D d, const V3<D>& a, const V3<D>& b) {
+  const VF<D> zero = hn::Zero(d);
+  const VF<D> ma = hn::Max(hn::Abs(a.x), hn::Max(hn::Abs(a.y), hn::Abs(a.z)));
+  const VF<D> mb = hn::Max(hn::Abs(b.x), hn::Max(hn::Abs(b.y), hn::Abs(b.z)));
+  const V3<D> wa = Scale3<D>(InversePowerOfTwo(d, ma), a);
+  const V3<D> wb = Scale3<D>(InversePowerOfTwo(d, mb), b);
+  const VF<D> lengths = hn::Mul(hn::Sqrt(Dot<D>(wa, wa)), hn::Sqrt(Dot<D>(wb, wb)));
+  const auto nonzero = hn::And(hn::Gt(ma, zero), hn::Gt(mb, zero));
+  const VF<D> safe = hn::IfThenElse(nonzero, lengths, hn::Set(d, 1.0f));
+  return hn::IfThenElseZero(nonzero, hn::Div(DotCompensated<D>(wa, wb), safe));
 }
 
 // Lambert's diffuse factor max(N·L, 0). Exact given N·L.

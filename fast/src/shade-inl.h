@@ -142,45 +142,57 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
   const VF<D> zero = hn::Zero(d);
   for (std::size_t i = 0; i < n; i += N) {
     const V3<D> P = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
-    V3<D> Nrm = Normalize<kAccurate>(
-        d, V3<D>{hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)});
-    V3<D> V;
+    // The interpolated normal as given (accurate mode forms its cosines from it) and unit.
+    V3<D> Nraw = {hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)};
+    V3<D> Nrm = Normalize<kAccurate>(d, Nraw);
+    V3<D> V, to_eye = Nraw;
     const V3<D> eye = {hn::Set(d, p.eye[0]), hn::Set(d, p.eye[1]), hn::Set(d, p.eye[2])};
     const V3<D> view_dir = {hn::Set(d, p.view_dir[0]), hn::Set(d, p.view_dir[1]),
                             hn::Set(d, p.view_dir[2])};
     if constexpr (kGeneric) {
-      const V3<D> local = Normalize<kAccurate>(d, Sub3<D>(eye, P));
-      V = p.local_viewer ? local : view_dir;
+      to_eye = p.local_viewer ? Sub3<D>(eye, P) : view_dir;
+      V = p.local_viewer ? Normalize<kAccurate>(d, to_eye) : view_dir;
     } else if constexpr (kLocalViewer) {
-      V = Normalize<kAccurate>(d, Sub3<D>(eye, P));
+      to_eye = Sub3<D>(eye, P);
+      V = Normalize<kAccurate>(d, to_eye);
     } else {
+      to_eye = view_dir;
       V = view_dir;
     }
-    VF<D> NoV = Dot<D>(Nrm, V);
+    // N·V and N·L: accurate mode from the unnormalised vectors (CosineBetween), which keeps
+    // their relative accuracy at grazing angles.
+    auto cosine = [&](const V3<D>& unit, const V3<D>& raw) {
+      if constexpr (kAccurate) return CosineBetween(d, Nraw, raw);
+      else return Dot<D>(Nrm, unit);
+    };
+    VF<D> NoV = cosine(V, to_eye);
     if (kGeneric || p.two_sided) {  // two_sided: N ← −N where N·V < 0
       const auto back = hn::Lt(NoV, zero);
       Nrm = Select3<D>(back, Neg3<D>(Nrm), Nrm);
+      Nraw = Select3<D>(back, Neg3<D>(Nraw), Nraw);
       NoV = hn::Abs(NoV);
     }
     V3<D> I = {hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])};
     for (const DrawLight& light : p.lights) {
-      V3<D> L;
+      V3<D> L, to_light;
       VF<D> att = hn::Set(d, 1.0f);
       if (light.directional) {
         L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
              hn::Set(d, light.position[2])};
+        to_light = L;
       } else {
         const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
                          hn::Set(d, light.position[2])};
         VF<D> dist;
-        L = Normalize<kAccurate>(d, Sub3<D>(S, P), &dist);
+        to_light = Sub3<D>(S, P);
+        L = Normalize<kAccurate>(d, to_light, &dist);
         if (kGeneric || light.attenuated) {
           const bool on = light.attenuated;
           att = Attenuation<kAccurate>(d, dist, on ? light.k0 : 1.0f, on ? light.k1 : 0.0f,
                                        on ? light.k2 : 0.0f, on ? light.att_max : 1.0f);
         }
       }
-      const VF<D> NoL = Dot<D>(Nrm, L);
+      const VF<D> NoL = cosine(L, to_light);
       const VF<D> diffuse = Lambert(d, NoL);
       V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
                     hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
