@@ -76,6 +76,16 @@ TEST_P(EndToEnd, PovrayMatchesTheReferenceRaycast) {
   EXPECT_GT(*std::max_element(ref.r.begin(), ref.r.end()), 0.1f) << GetParam();
   std::printf("%s: worst excess over the allowance %.3g at (%d, %d) channel %d: POV-Ray %.9g, "
               "reference %.9g\n", GetParam(), w.error, w.x, w.y, w.channel, w.pov, w.ref);
+  // Coverage from POV-Ray's alpha equals the reference's ray cast at every pixel centre.
+  EXPECT_EQ(pov.metadata.at("shadeproof:coverage"), "alpha") << GetParam();
+  int coverage_differs = 0, covered = 0;
+  for (std::size_t k = 0; k < pov.pixel_count(); ++k) {
+    coverage_differs += pov.coverage[k] != ref.coverage[k];
+    covered += ref.coverage[k] != 0.0f;
+  }
+  EXPECT_EQ(coverage_differs, 0) << GetParam();
+  EXPECT_GT(covered, 0) << GetParam();
+  EXPECT_LT(covered, static_cast<int>(pov.pixel_count())) << GetParam() << ": no background";
   EXPECT_LE(w.error, kHalfStep) << GetParam() << ": worst pixel (" << w.x << ", " << w.y
                                 << ") channel " << w.channel << ": POV-Ray " << w.pov
                                 << ", reference " << w.ref;

@@ -42,7 +42,7 @@ TEST(PovrayExport, TinySceneGolden) {
       "  sky <0, 1, 0>\n"
       "  look_at <0, 0, 0>\n"
       "}\n"
-      "background { rgb <0, 0, 0> }\n"
+      "background { rgbt <0, 0, 0, 1> }\n"
       "light_source {\n"
       "  <1, 2, 3>\n"
       "  color rgb <0.5, 0.5, 0.5>\n"

@@ -139,7 +139,7 @@ TEST(PovrayRunner, SuccessfulRenderLeavesNothingBehind) {
   const auto image = render(scene, Options{}, &log);
   EXPECT_EQ(image.width, 4);
   EXPECT_EQ(image.height, 2);
-  EXPECT_EQ(image.metadata.at("shadeproof:coverage"), "unknown");
+  EXPECT_EQ(image.metadata.at("shadeproof:coverage"), "alpha");
   EXPECT_EQ(log.output_format, "png16");
   EXPECT_NE(log.version.find("3.7"), std::string::npos);
   EXPECT_NE(log.command.find("+FN16"), std::string::npos);

@@ -5,6 +5,7 @@
 #include "shadeproof/model/png_io.hpp"
 #include "shadeproof/povray/povray_runner.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,53 @@ std::string first_line_with(const std::string& text, const std::string& what) {
   return {};
 }
 
+// Coverage from POV-Ray's alpha (+UA, background transmit 1): A > 0 → covered. Alpha is
+// exactly 0 where the camera ray misses and 1 on opaque hits (PovrayFacts.Alpha…); a value
+// strictly between means a ray continuing through a transmitting surface reached the
+// background (POV-Ray's transmitted rays do not see no_image objects, so the enclosing
+// environment sphere does not catch them): the camera ray did hit (a miss is exactly 0), but
+// a glass pixel's alpha is no coverage one can trust in general: returns how many pixels had
+// one. There POV-Ray's straight colour is multiplied by A: the colour over a
+// black background, i.e. env = 0 for the transmitted ray. A missing alpha channel is taken
+// as covered everywhere and counted as partial.
+std::size_t alpha_to_coverage(model::Image& image) {
+  if (image.coverage.size() != image.pixel_count()) {
+    image.coverage.assign(image.pixel_count(), 1.0f);
+    return image.pixel_count();
+  }
+  std::size_t partial = 0;
+  for (std::size_t k = 0; k < image.pixel_count(); ++k) {
+    float& a = image.coverage[k];
+    if (a != 0.0f && a != 1.0f) {
+      ++partial;
+      image.r[k] *= a;
+      image.g[k] *= a;
+      image.b[k] *= a;
+    }
+    a = a > 0.0f ? 1.0f : 0.0f;
+  }
+  return partial;
+}
+
+// POV-Ray writes colour 0 where alpha is 0 (straight alpha); our images hold the background
+// colour there. It is the scene's background rounded as POV-Ray's 16-bit output rounds
+// (round(v·65535)/65535, PovrayFacts.SixteenBitPngIsLinearRoundedToNearestStep) for values
+// in [0, 1]; above 1 the value itself rounded to float (POV-Ray's half EXR would be coarser).
+void fill_background(model::Image& image, const model::Vec3& background) {
+  float value[3];
+  for (int c = 0; c < 3; ++c) {
+    const double v = background[c];
+    value[c] = v >= 0 && v <= 1 ? static_cast<float>(std::nearbyint(v * 65535.0) / 65535.0)
+                                : static_cast<float>(v);
+  }
+  for (std::size_t k = 0; k < image.pixel_count(); ++k) {
+    if (image.coverage[k] != 0.0f) continue;
+    image.r[k] = value[0];
+    image.g[k] = value[1];
+    image.b[k] = value[2];
+  }
+}
+
 }  // namespace
 
 const char* to_string(Fidelity fidelity) {
@@ -78,7 +126,7 @@ std::vector<std::string> povray_arguments(const Options& options, int width, int
   const bool png = format == OutputFormat::png16;
   return {options.executable, "-D", "-A", "-V", "-GD", "-GR", "-GS",
           "+W" + std::to_string(width), "+H" + std::to_string(height),
-          png ? "+FN16" : "+FE", "File_Gamma=1.0", "Output_Alpha=off", "+Iscene.pov",
+          png ? "+FN16" : "+FE", "File_Gamma=1.0", "Output_Alpha=on", "+Iscene.pov",
           png ? "+Oout.png" : "+Oout.exr"};
 }
 
@@ -143,10 +191,12 @@ model::Image run_sdl(const std::string& sdl, int width, int height, OutputFormat
     throw model::IoError(image_path.string() + ": POV-Ray wrote " + std::to_string(image.width) +
                          "×" + std::to_string(image.height) + ", not " + std::to_string(width) +
                          "×" + std::to_string(height));
-  image.coverage.assign(image.pixel_count(), 1.0f);
+  // read_png/read_exr put POV-Ray's alpha into the coverage channel as it is.
+  const std::size_t partial = alpha_to_coverage(image);
   image.id.assign(image.pixel_count(), 0u);
   image.depth.assign(image.pixel_count(), std::numeric_limits<float>::infinity());
-  image.metadata["shadeproof:coverage"] = "unknown";
+  image.metadata["shadeproof:coverage"] = partial == 0 ? "alpha" : "unknown";
+  if (partial != 0) image.metadata["shadeproof:povray_partial_alpha"] = std::to_string(partial);
   image.metadata["shadeproof:povray_format"] = format == OutputFormat::png16 ? "png16" : "exr-half";
   return image;
 }
@@ -174,7 +224,8 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
     for (auto [png_channel, exr_channel] :
          {std::pair{&image.r, &exr.r}, std::pair{&image.g, &exr.g}, std::pair{&image.b, &exr.b}}) {
       for (std::size_t k = 0; k < png_channel->size(); ++k) {
-        if ((*png_channel)[k] < 1.0f) continue;  // 65535/65535 is the only code read as 1
+        // 65535/65535 is the only code read as 1; uncovered pixels take the background below.
+        if ((*png_channel)[k] < 1.0f || image.coverage[k] == 0.0f) continue;
         (*png_channel)[k] = (*exr_channel)[k];
         ++from_exr;
       }
@@ -188,6 +239,7 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
       log->stderr_text += exr_log.stderr_text;
     }
   }
+  fill_background(image, scene.background);
   return image;
 }
 

@@ -136,7 +136,11 @@ std::string export_sdl(const model::Scene& scene) {
       << vector3(mapping.ambient_light) << "\n  max_trace_level "
       << integer(scene.max_trace_depth) << "\n  adc_bailout 0\n}\n";
   write_camera(out, scene.camera);
-  out << "background { rgb " << vector3(scene.background) << " }\n";
+  // Transmit 1: camera rays that miss everything get alpha 0 (+UA), which becomes coverage 0;
+  // secondary rays never reach the background (the enclosing sphere catches them), so a
+  // covered pixel's alpha is 1 even behind glass (PovrayFacts.AlphaIsCoverage...).
+  out << "background { rgbt <" << number(scene.background[0]) << ", "
+      << number(scene.background[1]) << ", " << number(scene.background[2]) << ", 1> }\n";
   for (const auto& light : mapping.lights) write_light(out, light);
   for (const auto& object : scene.objects) {
     const auto& finish = mapping.finishes[static_cast<std::size_t>(object.material)];

@@ -20,6 +20,13 @@ bool material_lit(const model::Scene& scene, std::size_t m) {
 
 namespace {
 
+bool refracted_rays(const model::Scene& scene) {
+  if (!scene.trace) return false;
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    if (material_used(scene, m) && scene.materials[m].refract > 0) return true;
+  return false;
+}
+
 bool secondary_rays(const model::Scene& scene) {
   if (!scene.trace) return false;
   for (std::size_t m = 0; m < scene.materials.size(); ++m) {
@@ -67,7 +74,14 @@ void map_environment(const model::Scene& scene, Mapping& mapping) {
   mapping.environment_radius = 1e6;
   if (scene.environment.kind == model::EnvironmentKind::none) {
     mapping.terms.push_back({"environment none (env = 0 for secondary rays)", Fidelity::exact,
-                             "black no_image sphere around the scene"});
+                             "black no_image sphere around the scene; refracted rays, which "
+                             "do not see it, reach the transparent background (0)"});
+  } else if (refracted_rays(scene)) {
+    // PovrayFacts.NoImageObjectsAreInvisibleThroughTransmittingSurfaces: a transmitted ray
+    // leaving the scene reaches the background (transparent: 0), never the no_image sphere.
+    mapping.terms.push_back({"sky environment seen by refracted rays", Fidelity::not_expressible,
+                             "POV-Ray's transmitted rays do not see no_image objects, so the "
+                             "enclosing environment sphere cannot be seen through glass"});
   } else if (extent > 1e3) {
     mapping.terms.push_back({"sky environment", Fidelity::not_expressible,
                              "scene larger than 10^3: the enclosing sphere's direction error "

@@ -54,8 +54,12 @@ struct Log {
 bool available(const Options& options, std::string* why);
 
 // Renders the scene with POV-Ray. R, G, B: the output converted to linear float (16-bit PNG:
-// v/65535; EXR: POV-Ray's half floats). POV-Ray gives no coverage, id or depth: coverage is 1
-// and id 0 everywhere, depth +inf, and metadata "shadeproof:coverage" = "unknown".
+// v/65535; EXR: POV-Ray's half floats). Coverage from POV-Ray's alpha (the background is
+// transmit 1): A > 0 → 1; uncovered pixels take the scene's background colour (POV-Ray
+// writes 0 there), rounded as the 16-bit output rounds. Metadata "shadeproof:coverage" is
+// "alpha", or "unknown" when some alpha lay strictly between 0 and 1 (a camera ray saw the
+// background through glass; "shadeproof:povray_partial_alpha" counts them). POV-Ray gives
+// no id or depth: id 0, depth +inf.
 // Throws model::NotExpressible naming the first term that is not expressible and why,
 // model::BackendUnavailable when povray cannot be started, model::IoError with POV-Ray's
 // message (its stderr) when it fails or is killed at the time limit.

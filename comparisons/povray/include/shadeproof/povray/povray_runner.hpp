@@ -13,7 +13,7 @@ enum class OutputFormat { png16, exr };
 
 // The argument vector for one render (argv[0] = options.executable), all settings explicit
 // so Debian's povray.ini (800×600, display on, 8-bit PNG) does not apply:
-//   -D -A -V -GD -GR -GS +W<w> +H<h> +FN16|+FE File_Gamma=1.0 Output_Alpha=off
+//   -D -A -V -GD -GR -GS +W<w> +H<h> +FN16|+FE File_Gamma=1.0 Output_Alpha=on
 //   +Iscene.pov +Oout.png|out.exr
 // (-GD -GR -GS, not -GA: -GA also silences the "File '…' line N: Parse Error" message.)
 // File names are relative: povray runs inside the temporary directory, which POV-Ray's I/O
