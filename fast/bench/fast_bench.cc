@@ -65,7 +65,7 @@ void BM_ShadeKernel(benchmark::State& state, Target target, detail::SpecKind spe
     data[i] = x, data[n + i] = y, data[2 * n + i] = z - 3;  // eye-relative
     data[3 * n + i] = x, data[4 * n + i] = y, data[5 * n + i] = z;
   }
-  const float* in[6];
+  const float* in[9] = {};  // no offsets
   float* out[3];
   for (int k = 0; k < 6; ++k) in[k] = data.data() + k * n;
   for (int k = 0; k < 3; ++k) out[k] = data.data() + (6 + k) * n;

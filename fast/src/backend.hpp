@@ -18,7 +18,8 @@ struct Backend {
   void (*light_vertices)(Frame& frame);
   // Rasterize, shade and store every tile, over `threads` threads (0: all).
   void (*render_tiles)(const Frame& frame, model::Image& image, int threads, TileCounts* counts);
-  // The shading kernel of `key` over n points (n a multiple of `lanes`), for benchmarks.
+  // The shading kernel of `key` over n points (n a multiple of `lanes`), for benchmarks;
+  // in: 9 channels as ShadePoints (shade-inl.h), the offsets may be null.
   void (*shade_points)(const KernelKey& key, const DrawParams& params, std::size_t n,
                        const float* const* in, float* const* out);
   std::size_t lanes;  // float32 lanes per vector

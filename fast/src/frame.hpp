@@ -109,7 +109,9 @@ struct Triangle {
 };
 
 // Attributes per sub-triangle vertex, in Frame::attributes at Triangle::attr:
-// phong: P0 P1 P2 N0 N1 N2 (18 floats); gouraud: C0 C1 C2 (9); flat: C (3).
+// phong: P0, P1 − P0, P2 − P0, N0 N1 N2 (18 floats; the edges formed in double and rounded
+// once, so that a point is the anchor P0 plus a small offset); gouraud: C0 C1 C2 (9);
+// flat: C (3).
 inline constexpr int kPhongAttributes = 18;
 inline constexpr int kGouraudAttributes = 9;
 inline constexpr int kFlatAttributes = 3;

@@ -93,8 +93,8 @@ inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
   const hn::ScalableTag<float> d;
   const std::size_t N = hn::Lanes(d);
   const std::size_t n = (s.queued + N - 1) / N * N;
-  const float* in[6] = {s.queue_in[0], s.queue_in[1], s.queue_in[2],
-                        s.queue_in[3], s.queue_in[4], s.queue_in[5]};
+  const float* in[9];
+  for (int k = 0; k < 9; ++k) in[k] = s.queue_in[k];
   float* out[3] = {s.queue_out[0], s.queue_out[1], s.queue_out[2]};
   SelectKernel(draw.key)(draw.params, n, in, out);
   for (std::size_t k = 0; k < s.queued; ++k) {
@@ -148,10 +148,15 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
           for (int c = 0; c < 3; ++c) hn::BlendedStore(lerp(a + c, 3), m, d, s.rgb[c] + pixel);
           return;
         case model::Shading::phong: {
+          // The point as the anchor P0 plus b1·e1 + b2·e2 (frame.hpp); the normal by lerp.
           std::size_t count = 0;
-          for (int k = 0; k < 6; ++k)
-            count = hn::CompressStore(lerp(a + (k / 3) * 9 + k % 3, 3), m, d,
-                                      s.queue_in[k] + s.queued);
+          for (int k = 0; k < 3; ++k) {
+            const VF<D> offset = hn::MulAdd(b[1], hn::Set(d, a[3 + k]),
+                                            hn::Mul(b[2], hn::Set(d, a[6 + k])));
+            hn::CompressStore(hn::Set(d, a[k]), m, d, s.queue_in[k] + s.queued);
+            hn::CompressStore(offset, m, d, s.queue_in[6 + k] + s.queued);
+            count = hn::CompressStore(lerp(a + 9 + k, 3), m, d, s.queue_in[3 + k] + s.queued);
+          }
           hn::CompressStore(hn::Add(iota_i, hn::Set(di, static_cast<std::int32_t>(pixel))),
                             hn::RebindMask(di, m), di, s.queue_pixel + s.queued);
           s.queued += count;

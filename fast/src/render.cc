@@ -34,7 +34,7 @@ void LightVertices(detail::Frame& f) {
         soa[k * padded + v] = static_cast<float>(draw.vertices[v].p[k]);
         soa[(3 + k) * padded + v] = static_cast<float>(draw.vertices[v].n[k]);
       }
-    const float* in[6];
+    const float* in[9] = {};  // no offsets: the vertices are the points
     float* out[3];
     for (int k = 0; k < 6; ++k) in[k] = soa.data() + k * padded;
     for (int k = 0; k < 3; ++k) out[k] = soa.data() + (6 + k) * padded;

@@ -131,8 +131,10 @@ HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, cons
   return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
 }
 
-// Shades n points (n a multiple of the vector length): in = {Px, Py, Pz, Nx, Ny, Nz} (world
-// space, N not necessarily unit), out = {R, G, B}.
+// Shades n points (n a multiple of the vector length): in = {Ax, Ay, Az, Nx, Ny, Nz, Ox, Oy,
+// Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
+// anchor A and a small offset O, so that S − P = (S − A) − O keeps its relative accuracy
+// when the light S (or the eye) is near P. in[6..8] null means O = 0. out = {R, G, B}.
 template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric>
 HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* const* in,
                               float* const* out) {
@@ -141,7 +143,11 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
   const std::size_t N = hn::Lanes(d);
   const VF<D> zero = hn::Zero(d);
   for (std::size_t i = 0; i < n; i += N) {
-    const V3<D> P = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
+    const V3<D> A = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
+    const V3<D> O = in[6] == nullptr ? V3<D>{zero, zero, zero}
+                                     : V3<D>{hn::LoadU(d, in[6] + i), hn::LoadU(d, in[7] + i),
+                                             hn::LoadU(d, in[8] + i)};
+    auto from = [&](const V3<D>& origin) { return Sub3<D>(Sub3<D>(origin, A), O); };  // origin − P
     // The interpolated normal as given (accurate mode forms its cosines from it) and unit.
     V3<D> Nraw = {hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)};
     V3<D> Nrm = Normalize<kAccurate>(d, Nraw);
@@ -150,10 +156,10 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     const V3<D> view_dir = {hn::Set(d, p.view_dir[0]), hn::Set(d, p.view_dir[1]),
                             hn::Set(d, p.view_dir[2])};
     if constexpr (kGeneric) {
-      to_eye = p.local_viewer ? Sub3<D>(eye, P) : view_dir;
+      to_eye = p.local_viewer ? from(eye) : view_dir;
       V = p.local_viewer ? Normalize<kAccurate>(d, to_eye) : view_dir;
     } else if constexpr (kLocalViewer) {
-      to_eye = Sub3<D>(eye, P);
+      to_eye = from(eye);
       V = Normalize<kAccurate>(d, to_eye);
     } else {
       to_eye = view_dir;
@@ -184,7 +190,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
                          hn::Set(d, light.position[2])};
         VF<D> dist;
-        to_light = Sub3<D>(S, P);
+        to_light = from(S);
         L = Normalize<kAccurate>(d, to_light, &dist);
         if (kGeneric || light.attenuated) {
           const bool on = light.attenuated;

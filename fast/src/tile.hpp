@@ -17,7 +17,7 @@ struct alignas(64) TileScratch {
   float depth[kTilePixels + kPad];
   std::uint32_t id[kTilePixels + kPad];  // primitive id + 1, 0 = none
   float rgb[3][kTilePixels + kPad];
-  float queue_in[6][kQueueSize + kPad];  // P, N of the queued points
+  float queue_in[9][kQueueSize + kPad];  // anchor P0, N, offset P − P0 of the queued points
   float queue_out[3][kQueueSize + kPad];
   std::int32_t queue_pixel[kQueueSize + kPad];
   std::size_t queued = 0;

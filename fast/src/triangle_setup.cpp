@@ -180,17 +180,27 @@ class TriangleBuilder {
             a.push_back(static_cast<float>(sum));
           }
         return;
-      case model::Shading::phong:
+      case model::Shading::phong: {
+        // Positions as the anchor P0 and the edges P1 − P0, P2 − P0 (in double, rounded
+        // once): the kernel then forms S − P = (S − P0) − (b1·e1 + b2·e2) from small numbers
+        // instead of cancelling S against a rounded P near a light or the eye.
+        Vec3 sum[2][3];
         for (int what = 0; what < 2; ++what)
           for (int i = 0; i < 3; ++i) {
-            Vec3 sum = Vec3::Zero();
+            sum[what][i] = Vec3::Zero();
             for (int c = 0; c < 3; ++c) {
               const WorldVertex& wv = draw.vertices[vertex_index(c)];
-              sum += ov[i]->beta[c] * (what == 0 ? wv.p : wv.n);
+              sum[what][i] += ov[i]->beta[c] * (what == 0 ? wv.p : wv.n);
             }
-            for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(sum[k]));
           }
+        for (int i = 0; i < 3; ++i) {
+          const Vec3 p = i == 0 ? sum[0][0] : Vec3(sum[0][i] - sum[0][0]);
+          for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(p[k]));
+        }
+        for (int i = 0; i < 3; ++i)
+          for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(sum[1][i][k]));
         return;
+      }
     }
   }
 
