@@ -3,6 +3,8 @@
 #include "shadeproof/model/image.hpp"
 #include "shadeproof/model/png_io.hpp"
 
+#include "cli_test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -17,22 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace shadeproof;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using shadeproof::test::CliRun;
 
-CliRun shadeproof_compare(const std::string& arguments) {
-  CliRun run;
-  const std::string command = std::string(SHADEPROOF_CLI) + " compare " + arguments + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) run.output += buffer;
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+CliRun shadeproof_compare(const std::string& arguments) { return shadeproof::test::run_shadeproof("compare", arguments); }
 
 struct CliCompare : ::testing::Test {
   fs::path dir;

@@ -1,5 +1,7 @@
 // `shadeproof render` end to end: every refused scene gives exit code 2, a message naming the
 // file, and no output; backends that cannot express a scene give 4; a missing one gives 3.
+#include "cli_test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -17,22 +19,9 @@ namespace fs = std::filesystem;
 
 const fs::path kRoot = fs::path(__FILE__).parent_path().parent_path().parent_path();
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using shadeproof::test::CliRun;
 
-CliRun shadeproof_render(const std::string& arguments) {
-  CliRun run;
-  const std::string command = std::string(SHADEPROOF_CLI) + " render " + arguments + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) run.output += buffer;
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+CliRun shadeproof_render(const std::string& arguments) { return shadeproof::test::run_shadeproof("render", arguments); }
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
