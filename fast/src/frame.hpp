@@ -28,6 +28,7 @@ const char* spec_kind_name(SpecKind kind);
 struct DrawLight {
   bool directional = false;
   float position[3] = {0, 0, 0};  // point: S; directional: L = −direction (unit)
+  float position_lo[3] = {0, 0, 0};  // point: S − fl(S) (eye-relative S as a float pair)
   float ambient[3] = {0, 0, 0};
   float diffuse[3] = {0, 0, 0};
   float specular[3] = {0, 0, 0};
@@ -109,10 +110,10 @@ struct Triangle {
 };
 
 // Attributes per sub-triangle vertex, in Frame::attributes at Triangle::attr:
-// phong: P0, P1 − P0, P2 − P0, N0 N1 N2 (18 floats; the edges formed in double and rounded
-// once, so that a point is the anchor P0 plus a small offset); gouraud: C0 C1 C2 (9);
-// flat: C (3).
-inline constexpr int kPhongAttributes = 18;
+// phong: P0, P1 − P0, P2 − P0, N0 N1 N2, P0 − fl(P0) (21 floats; the edges formed in double
+// and rounded once, so that a point is the anchor P0 plus a small offset, and P0 carried as
+// a pair of floats); gouraud: C0 C1 C2 (9); flat: C (3).
+inline constexpr int kPhongAttributes = 21;
 inline constexpr int kGouraudAttributes = 9;
 inline constexpr int kFlatAttributes = 3;
 

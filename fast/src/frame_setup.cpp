@@ -36,8 +36,11 @@ SpecKind spec_kind(const model::Material& m) {
 DrawLight draw_light(const model::Light& light, const model::Material& m, const Vec3& eye) {
   DrawLight out;
   out.directional = light.type == model::LightType::directional;
-  store(out.position,
-        out.directional ? Vec3(-light.direction.normalized()) : Vec3(light.position - eye));
+  const Vec3 s = out.directional ? Vec3(-light.direction.normalized()) : Vec3(light.position - eye);
+  store(out.position, s);
+  if (!out.directional)  // the rounding error of S − eye, so that S − P stays accurate
+    for (int c = 0; c < 3; ++c)
+      out.position_lo[c] = static_cast<float>(s[c] - static_cast<double>(out.position[c]));
   store(out.ambient, m.ambient.cwiseProduct(light.ambient));
   store(out.diffuse, m.diffuse.cwiseProduct(light.diffuse));
   store(out.specular, m.specular.cwiseProduct(light.specular));

@@ -210,17 +210,23 @@ HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
 // scaled by a power of two (exact, as in Normalize), the dot product is DotCompensated, and
 // it is divided by the product of the correctly rounded lengths: ≤ 4 ulp of the cosine plus
 // 2·2⁻⁴⁸ for any finite a, b with normal largest components. A zero vector gives 0.
+// b may be given as an unevaluated sum b + b_lo (|b_lo| ≤ ulp(b), e.g. S − P as the rounded
+// difference and its error), its dot product then added: a cosine near 0 (grazing light)
+// keeps the accuracy of the pair, not of b rounded.
 template <class D>
-HWY_INLINE VF<D> CosineBetween(D d, const V3<D>& a, const V3<D>& b) {
+HWY_INLINE VF<D> CosineBetween(D d, const V3<D>& a, const V3<D>& b, const V3<D>* b_lo = nullptr) {
   const VF<D> zero = hn::Zero(d);
   const VF<D> ma = hn::Max(hn::Abs(a.x), hn::Max(hn::Abs(a.y), hn::Abs(a.z)));
   const VF<D> mb = hn::Max(hn::Abs(b.x), hn::Max(hn::Abs(b.y), hn::Abs(b.z)));
   const V3<D> wa = Scale3<D>(InversePowerOfTwo(d, ma), a);
-  const V3<D> wb = Scale3<D>(InversePowerOfTwo(d, mb), b);
+  const VF<D> sb = InversePowerOfTwo(d, mb);
+  const V3<D> wb = Scale3<D>(sb, b);
   const VF<D> lengths = hn::Mul(hn::Sqrt(Dot<D>(wa, wa)), hn::Sqrt(Dot<D>(wb, wb)));
   const auto nonzero = hn::And(hn::Gt(ma, zero), hn::Gt(mb, zero));
   const VF<D> safe = hn::IfThenElse(nonzero, lengths, hn::Set(d, 1.0f));
-  return hn::IfThenElseZero(nonzero, hn::Div(DotCompensated<D>(wa, wb), safe));
+  VF<D> dot = DotCompensated<D>(wa, wb);
+  if (b_lo != nullptr) dot = hn::Add(dot, Dot<D>(wa, Scale3<D>(sb, *b_lo)));
+  return hn::IfThenElseZero(nonzero, hn::Div(dot, safe));
 }
 
 // Lambert's diffuse factor max(N·L, 0). Exact given N·L.

@@ -148,11 +148,13 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
           for (int c = 0; c < 3; ++c) hn::BlendedStore(lerp(a + c, 3), m, d, s.rgb[c] + pixel);
           return;
         case model::Shading::phong: {
-          // The point as the anchor P0 plus b1·e1 + b2·e2 (frame.hpp); the normal by lerp.
+          // The point as the anchor fl(P0) plus the offset (P0 − fl(P0)) + b1·e1 + b2·e2
+          // (frame.hpp); the normal by lerp.
           std::size_t count = 0;
           for (int k = 0; k < 3; ++k) {
             const VF<D> offset = hn::MulAdd(b[1], hn::Set(d, a[3 + k]),
-                                            hn::Mul(b[2], hn::Set(d, a[6 + k])));
+                                            hn::MulAdd(b[2], hn::Set(d, a[6 + k]),
+                                                       hn::Set(d, a[18 + k])));
             hn::CompressStore(hn::Set(d, a[k]), m, d, s.queue_in[k] + s.queued);
             hn::CompressStore(offset, m, d, s.queue_in[6 + k] + s.queued);
             count = hn::CompressStore(lerp(a + 9 + k, 3), m, d, s.queue_in[3 + k] + s.queued);

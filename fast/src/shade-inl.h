@@ -167,8 +167,8 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     }
     // N·V and N·L: accurate mode from the unnormalised vectors (CosineBetween), which keeps
     // their relative accuracy at grazing angles.
-    auto cosine = [&](const V3<D>& unit, const V3<D>& raw) {
-      if constexpr (kAccurate) return CosineBetween(d, Nraw, raw);
+    auto cosine = [&](const V3<D>& unit, const V3<D>& raw, const V3<D>* raw_lo = nullptr) {
+      if constexpr (kAccurate) return CosineBetween(d, Nraw, raw, raw_lo);
       else return Dot<D>(Nrm, unit);
     };
     VF<D> NoV = cosine(V, to_eye);
@@ -180,7 +180,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     }
     V3<D> I = {hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])};
     for (const DrawLight& light : p.lights) {
-      V3<D> L, to_light;
+      V3<D> L, to_light, to_light_lo = {zero, zero, zero};
       VF<D> att = hn::Set(d, 1.0f);
       if (light.directional) {
         L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
@@ -190,7 +190,22 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
                          hn::Set(d, light.position[2])};
         VF<D> dist;
-        to_light = from(S);
+        // S − P = (fl(S) − A) + ((S − fl(S)) − O), the first difference split exactly into
+        // its rounded value and error (TwoSum): a pair that keeps N·(S − P) accurate when the
+        // light grazes the surface, and |S − P| when the light nearly touches it.
+        const V3<D> S_lo = {hn::Set(d, light.position_lo[0]), hn::Set(d, light.position_lo[1]),
+                            hn::Set(d, light.position_lo[2])};
+        // The sum is then renormalised (TwoSum again) so that |low part| ≤ ½ ulp of the high.
+        const V3<D> D_hi = Sub3<D>(S, A);
+        const V3<D> NegA = Neg3<D>(A);
+        const V3<D> rest = Add3<D>(Sub3<D>(S_lo, O),
+                                   V3<D>{TwoSumError<D>(S.x, NegA.x, D_hi.x),
+                                         TwoSumError<D>(S.y, NegA.y, D_hi.y),
+                                         TwoSumError<D>(S.z, NegA.z, D_hi.z)});
+        to_light = Add3<D>(D_hi, rest);
+        to_light_lo = {TwoSumError<D>(D_hi.x, rest.x, to_light.x),
+                       TwoSumError<D>(D_hi.y, rest.y, to_light.y),
+                       TwoSumError<D>(D_hi.z, rest.z, to_light.z)};
         L = Normalize<kAccurate>(d, to_light, &dist);
         if (kGeneric || light.attenuated) {
           const bool on = light.attenuated;
@@ -198,7 +213,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
                                        on ? light.k2 : 0.0f, on ? light.att_max : 1.0f);
         }
       }
-      const VF<D> NoL = cosine(L, to_light);
+      const VF<D> NoL = cosine(L, to_light, &to_light_lo);
       const VF<D> diffuse = Lambert(d, NoL);
       V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
                     hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),

@@ -193,12 +193,15 @@ class TriangleBuilder {
               sum[what][i] += ov[i]->beta[c] * (what == 0 ? wv.p : wv.n);
             }
           }
+        const std::size_t anchor = a.size();
         for (int i = 0; i < 3; ++i) {
           const Vec3 p = i == 0 ? sum[0][0] : Vec3(sum[0][i] - sum[0][0]);
           for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(p[k]));
         }
         for (int i = 0; i < 3; ++i)
           for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(sum[1][i][k]));
+        for (int k = 0; k < 3; ++k)  // the anchor's rounding error, P0 − fl(P0)
+          a.push_back(static_cast<float>(sum[0][0][k] - static_cast<double>(a[anchor + k])));
         return;
       }
     }
