@@ -65,6 +65,7 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
   reference::RenderOptions floor_options = ro;
   floor_options.inputs_float32 = true;
   const model::Image floor = reference::render(scene, floor_options);
+  double worst_by_mode[2] = {0, 0};  // accurate, fast
   for (Mode mode : {Mode::accurate, Mode::fast}) {
     Options o;
     o.mode = mode;
@@ -107,6 +108,7 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
     std::printf("%-28s %-8s worst relative %.3g, worst e/(2 floor + 4 ulp) %.3g at (%zu, %zu)\n",
                 GetParam().c_str(), m.c_str(), worst_rel, worst_ratio,
                 worst_pixel % want.width, worst_pixel / want.width);
+    worst_by_mode[mode == Mode::accurate ? 0 : 1] = worst_ratio;
     const Bounds b = bounds_for(GetParam());
     const double bound = mode == Mode::accurate ? b.accurate : b.fast;
     ASSERT_GE(bound, 0) << GetParam() << " has no line in " << SHADEPROOF_BOUNDS_FILE;
@@ -114,6 +116,9 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
                                   << worst_pixel % want.width << ", "
                                   << worst_pixel / want.width << ")";
   }
+  // The accurate mode's stable formulations must not lose to the cheap ones anywhere.
+  EXPECT_LE(worst_by_mode[0], worst_by_mode[1])
+      << GetParam() << ": accurate is worse than fast against the float32-input floor";
 }
 
 INSTANTIATE_TEST_SUITE_P(StandardScenes, Agreement, ::testing::ValuesIn(standard_scenes()),
