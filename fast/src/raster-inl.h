@@ -121,6 +121,11 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
     if (s.queued > 0 && tri.draw != queued_draw) FlushQueue(f.draws[queued_draw], s);
     queued_draw = tri.draw;
     const float* a = f.attributes.data() + tri.attr;
+    // Equal vertex normals (a flat part of a surface): the normal is N0 itself at every
+    // pixel; Σ b'_i·N0 would round each component apart and tilt it by ~1 ulp, which a
+    // grazing light's N·L magnifies by 1/(N·L).
+    const bool one_normal = draw.shading == model::Shading::phong &&
+                            std::equal(a + 9, a + 12, a + 12) && std::equal(a + 9, a + 12, a + 15);
     const auto id = hn::Set(du, tri.id + 1);
     ForEachSpanVector(d, tri, r, [&](int y, int x, int lo, auto in_span) {
       const std::size_t pixel = r.local(x, y);
@@ -157,7 +162,8 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
                                                        hn::Set(d, a[18 + k])));
             hn::CompressStore(hn::Set(d, a[k]), m, d, s.queue_in[k] + s.queued);
             hn::CompressStore(offset, m, d, s.queue_in[6 + k] + s.queued);
-            count = hn::CompressStore(lerp(a + 9 + k, 3), m, d, s.queue_in[3 + k] + s.queued);
+            const VF<D> normal = one_normal ? hn::Set(d, a[9 + k]) : lerp(a + 9 + k, 3);
+            count = hn::CompressStore(normal, m, d, s.queue_in[3 + k] + s.queued);
           }
           hn::CompressStore(hn::Add(iota_i, hn::Set(di, static_cast<std::int32_t>(pixel))),
                             hn::RebindMask(di, m), di, s.queue_pixel + s.queued);
