@@ -66,7 +66,8 @@ Runner setup(CLI::App& app) {
   command
       ->add_option("--backends", args->backends,
                    "Comma list: reference (truth, lower precisions, float32 inputs), fast "
-                   "(accurate and fast modes), or single configurations (reference-53, "
+                   "(accurate and fast modes), povray (POV-Ray and the truth in raycast "
+                   "visibility, reference-raycast), or single configurations (reference-53, "
                    "reference-f32in, fast-accurate, …). The truth is always rendered.")
       ->capture_default_str();
   command->add_option("--backend", o.commands,
@@ -87,7 +88,11 @@ Runner setup(CLI::App& app) {
   command->add_option("--threads", o.threads, "Worker threads, 0 = all cores")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  command->add_option("--time-limit", o.command_time_limit, "cmd backends: seconds per render")
+  command->add_option("--povray", o.povray_executable,
+                      "The POV-Ray 3.7 executable (looked up on PATH unless it has a '/')")
+      ->capture_default_str();
+  command->add_option("--time-limit", o.command_time_limit,
+                      "cmd and povray backends: seconds per render")
       ->check(CLI::Range(0.001, 1e6))
       ->capture_default_str();
   command->add_flag("--keep-images", o.keep_images, "Keep every EXR in OUT/scenes/<scene>/");

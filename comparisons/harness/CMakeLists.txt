@@ -21,3 +21,9 @@ foreach(lib reference fast compare)
     target_compile_definitions(shadeproof_harness PRIVATE SHADEPROOF_HARNESS_HAVE_${LIB}=1)
   endif()
 endforeach()
+# The povray library is added after this folder (comparisons/CMakeLists.txt), so its target
+# does not exist yet: linked by name, resolved when the build is generated.
+if(EXISTS "${PROJECT_SOURCE_DIR}/comparisons/povray/CMakeLists.txt")
+  target_link_libraries(shadeproof_harness PRIVATE shadeproof::povray)
+  target_compile_definitions(shadeproof_harness PRIVATE SHADEPROOF_HARNESS_HAVE_POVRAY=1)
+endif()

@@ -111,18 +111,22 @@ TEST(HarnessConfigurations, CommandBackendsAndRefusals) {
                                                "mine=cmd:other --x {scene} -o {out}"});
   EXPECT_EQ(names_of(c), (std::vector<std::string>{"truth", "cmd", "cmd-mine"}));
   EXPECT_EQ(c[2].command, "other --x {scene} -o {out}");
-  EXPECT_THROW(make_configurations({"povray"}, 113, {}), model::InputError);
+  EXPECT_THROW(make_configurations({"mesa"}, 113, {}), model::InputError);
+  // povray brings the truth in raycast visibility it is compared with.
+  EXPECT_EQ(names_of(make_configurations({"povray"}, 113, {})),
+            (std::vector<std::string>{"truth", "povray", "reference-raycast"}));
   EXPECT_THROW(make_configurations({}, 113, {"render {scene} {out}"}), model::InputError);
   EXPECT_THROW(make_configurations({}, 113, {"cmd:render {scene}"}), model::InputError);
   EXPECT_THROW(make_configurations({}, 113, {"Bad Name=cmd:r {scene} {out}"}), model::InputError);
   EXPECT_THROW(make_configurations({}, 113, {"cmd:a {scene} {out}", "cmd:b {scene} {out}"}),
                model::InputError);
   for (const char* name : {"truth", "reference-24", "reference-200", "reference-f32in",
-                           "fast-accurate", "fast-fast", "cmd", "cmd-mine"}) {
+                           "fast-accurate", "fast-fast", "cmd", "cmd-mine", "povray",
+                           "reference-raycast"}) {
     EXPECT_TRUE(is_configuration_name(name)) << name;
   }
   for (const char* name : {"reference", "reference-8", "reference-x", "fast", "cmd-", "cmd-A",
-                           "povray"}) {
+                           "mesa"}) {
     EXPECT_FALSE(is_configuration_name(name)) << name;
   }
 }

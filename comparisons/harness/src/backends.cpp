@@ -10,6 +10,9 @@
 #if SHADEPROOF_HARNESS_HAVE_FAST
 #include "shadeproof/fast/fast_renderer.hpp"
 #endif
+#if SHADEPROOF_HARNESS_HAVE_POVRAY
+#include "shadeproof/povray/povray_backend.hpp"
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -60,6 +63,7 @@ model::Image render_once(const Configuration& c, const RenderRequest& request, d
       reference::RenderOptions options;
       options.precision_bits = c.precision_bits;
       options.inputs_float32 = c.inputs_float32;
+      if (c.raycast) options.visibility = reference::VisibilityRequest::raycast;
       options.threads = request.threads;
       model::Image image = reference::render(*request.scene, options);
       seconds = elapsed();
@@ -74,6 +78,21 @@ model::Image render_once(const Configuration& c, const RenderRequest& request, d
       options.mode = c.fast_mode ? fast::Mode::fast : fast::Mode::accurate;
       options.threads = request.threads;
       model::Image image = fast::render(*request.scene, options);
+      seconds = elapsed();
+      return image;
+#else
+      break;
+#endif
+    }
+    case BackendKind::povray: {
+#if SHADEPROOF_HARNESS_HAVE_POVRAY
+      // render() classifies first and refuses a term it cannot express before any process
+      // starts; the runner has checked the executable once (povray_available).
+      povray::Options options;
+      options.executable = request.povray_executable;
+      options.timeout_seconds = request.time_limit_seconds;
+      options.check_version = false;
+      model::Image image = povray::render(*request.scene, options);
       seconds = elapsed();
       return image;
 #else
@@ -103,16 +122,34 @@ bool backend_in_build(BackendKind backend) {
 #else
       return false;
 #endif
+    case BackendKind::povray:
+#if SHADEPROOF_HARNESS_HAVE_POVRAY
+      return true;
+#else
+      return false;
+#endif
     case BackendKind::command:
       return true;
   }
   return false;
 }
 
+bool povray_available([[maybe_unused]] const std::string& executable, std::string* why) {
+#if SHADEPROOF_HARNESS_HAVE_POVRAY
+  povray::Options options;
+  options.executable = executable;
+  return povray::available(options, why);
+#else
+  if (why) *why = "this build has no povray backend";
+  return false;
+#endif
+}
+
 bool backend_in_build(const std::string& name) {
   if (name == "reference") return backend_in_build(BackendKind::reference);
   if (name == "fast") return backend_in_build(BackendKind::fast);
   if (name == "cmd") return true;
+  if (name == "povray") return backend_in_build(BackendKind::povray);
   return false;
 }
 
@@ -121,6 +158,7 @@ const char* backend_name(BackendKind backend) {
     case BackendKind::reference: return "reference";
     case BackendKind::fast: return "fast";
     case BackendKind::command: return "cmd";
+    case BackendKind::povray: return "povray";
   }
   return "?";
 }

@@ -71,6 +71,25 @@ Configuration fast_in(bool fast_mode) {
   return c;
 }
 
+// POV-Ray traces rays, so it is compared with the reference in raycast visibility at the
+// truth precision (docs/povray.md).
+Configuration povray_backend() {
+  Configuration c;
+  c.name = "povray";
+  c.backend = BackendKind::povray;
+  c.precision_bits = 24;  // float colours, 16-bit PNG output
+  c.label = "POV-Ray 3.7";
+  return c;
+}
+
+Configuration reference_raycast(int truth_bits) {
+  Configuration c = reference_at(truth_bits, false);
+  c.name = "reference-raycast";
+  c.raycast = true;
+  c.label = "reference, raycast visibility, " + scalar_label(truth_bits);
+  return c;
+}
+
 Configuration command_backend(const std::string& value) {
   Configuration c;
   c.backend = BackendKind::command;
@@ -99,7 +118,8 @@ Configuration command_backend(const std::string& value) {
 }  // namespace
 
 bool is_configuration_name(const std::string& name) {
-  return name == "truth" || name == "reference-f32in" || name == "fast-accurate" ||
+  return name == "truth" || name == "reference-f32in" || name == "reference-raycast" ||
+         name == "povray" || name == "fast-accurate" ||
          name == "fast-fast" || reference_bits(name).has_value() || is_command_name(name);
 }
 
@@ -132,6 +152,11 @@ std::vector<Configuration> make_configurations(const std::vector<std::string>& b
       add(fast_in(true), token);
     } else if (token == "truth") {
       // always present
+    } else if (token == "povray") {
+      add(povray_backend(), token);
+      add(reference_raycast(truth_bits), token);
+    } else if (token == "reference-raycast") {
+      add(reference_raycast(truth_bits), token);
     } else if (token == "reference-f32in") {
       add(float32_inputs(), token);
     } else if (token == "fast-accurate" || token == "fast-fast") {
@@ -140,8 +165,9 @@ std::vector<Configuration> make_configurations(const std::vector<std::string>& b
       add(reference_at(*bits, false), token);
     } else {
       throw model::InputError("--backends", token,
-                              "unknown backend (expected reference, fast, truth, "
-                              "reference-<bits>, reference-f32in, fast-accurate, fast-fast; "
+                              "unknown backend (expected reference, fast, povray, truth, "
+                              "reference-<bits>, reference-f32in, reference-raycast, "
+                              "fast-accurate, fast-fast; "
                               "own renderers come with --backend 'cmd:…')");
     }
   }

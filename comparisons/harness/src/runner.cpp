@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kBackendNames = {"reference", "fast", "cmd", "povray", "mesa"};
 
-void check_required(const std::vector<std::string>& required) {
+void check_required(const std::vector<std::string>& required, const RunOptions& options) {
   for (const std::string& name : required) {
     if (std::find(kBackendNames.begin(), kBackendNames.end(), name) == kBackendNames.end()) {
       throw model::InputError("--require", name,
@@ -32,6 +32,10 @@ void check_required(const std::vector<std::string>& required) {
     }
     if (!backend_in_build(name)) {
       throw model::BackendUnavailable(name + " is required (--require) but not in this build");
+    }
+    std::string why;
+    if (name == "povray" && !povray_available(options.povray_executable, &why)) {
+      throw model::BackendUnavailable("povray is required (--require) but unavailable: " + why);
     }
   }
 }
@@ -70,9 +74,58 @@ bool settle_without_images(PairRecord& pair, const std::map<std::string, Rendere
   return false;
 }
 
+// Whether any gated pair of the scene names the configuration.
+bool gated(const Gate& gate, const std::string& scene, const std::string& name) {
+  const auto& pairs = gate.pairs_for(scene);
+  return std::any_of(pairs.begin(), pairs.end(),
+                     [&](const PairGate& p) { return p.a == name || p.b == name; });
+}
+
+const RenderRecord* record_of(const std::vector<RenderRecord>& renders, const std::string& name) {
+  for (const RenderRecord& r : renders)
+    if (r.configuration == name) return &r;
+  return nullptr;
+}
+
+// Facts of the run the scenes share: POV-Ray's availability is checked once (~0.7 s).
+struct RunContext {
+  bool with_povray = false;
+  std::string povray_unavailable;  // why, empty when it runs
+};
+
+// reference-raycast beside POV-Ray: rendered only for scenes with a povray pair that POV-Ray
+// rendered; for scenes that need raycast anyway it is the truth itself. Returns true when it
+// settled the record (skipped, or the truth's image taken).
+bool settle_raycast(RenderRecord& record, const SuiteScene& entry, const model::Scene& loaded,
+                    const Gate& gate, const std::vector<RenderRecord>& renders,
+                    std::map<std::string, model::Image>& images) {
+  if (!gated(gate, entry.name, "povray") && !gated(gate, entry.name, "reference-raycast")) {
+    record.reason = "rendered only for scenes with a povray pair";
+    return true;
+  }
+  const RenderRecord* pov = record_of(renders, "povray");
+  if (pov && pov->status != RenderStatus::rendered) {
+    record.reason = "povray " + std::string(status_name(pov->status)) + ": " + pov->reason;
+    return true;
+  }
+  const RenderRecord* truth = record_of(renders, "truth");
+  const auto truth_image = images.find("truth");
+  if (model::needs_raycast(loaded) && truth && truth_image != images.end()) {
+    record.status = RenderStatus::rendered;
+    record.reason = "the truth (the scene needs raycast visibility)";
+    record.timing = truth->timing;
+    record.preview = truth->preview;
+    record.image = truth->image;
+    images.emplace("reference-raycast", truth_image->second);
+    return true;
+  }
+  return false;
+}
+
 SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
                       const std::vector<Configuration>& configurations, const Gate& gate,
-                      const RunOptions& options, Progress& progress) {
+                      const RunOptions& options, const RunContext& context,
+                      Progress& progress) {
   SceneRecord scene;
   scene.name = entry.name;
   scene.file = entry.path;
@@ -93,6 +146,11 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
     if (!backend_in_build(c.backend)) {
       record.reason = std::string("unavailable: this build has no ") + backend_name(c.backend) +
                       " backend";
+    } else if (c.backend == BackendKind::povray && !context.povray_unavailable.empty()) {
+      record.reason = "unavailable: " + context.povray_unavailable;
+    } else if (c.name == "reference-raycast" && context.with_povray &&
+               settle_raycast(record, entry, loaded, gate, scene.renders, images)) {
+      // skipped, or the truth's image
     } else {
       RenderRequest request;
       request.scene = &loaded;
@@ -101,6 +159,7 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
       request.repeat = options.repeat;
       request.threads = options.threads;
       request.time_limit_seconds = options.command_time_limit;
+      request.povray_executable = options.povray_executable;
       RenderOutcome outcome = render_configuration(c, request);
       record.status = outcome.status;
       record.reason = outcome.reason;
@@ -176,9 +235,12 @@ int run_suite(const RunOptions& options) {
   std::vector<std::string> names;
   for (const SuiteScene& s : suite.scenes) names.push_back(s.name);
   const Gate gate = load_gate(suite.gate_path, names);
-  const std::vector<Configuration> configurations =
+  std::vector<Configuration> configurations =
       make_configurations(options.backends, options.truth_bits, options.commands);
-  check_required(options.require);
+  // reference-raycast last: whether it is rendered depends on POV-Ray's render of the scene.
+  std::stable_partition(configurations.begin(), configurations.end(),
+                        [](const Configuration& c) { return c.name != "reference-raycast"; });
+  check_required(options.require, options);
   Shard shard;
   if (!options.shard.empty()) shard = parse_shard(options.shard);
   if (options.repeat < 1) throw model::InputError("--repeat", std::to_string(options.repeat), "must be ≥ 1");
@@ -198,10 +260,18 @@ int run_suite(const RunOptions& options) {
   summary.shard = options.shard.empty() ? "" : shard.text();
   for (const Configuration& c : configurations) summary.configurations.push_back({c.name, c.label});
 
+  RunContext context;
+  context.with_povray = std::any_of(configurations.begin(), configurations.end(),
+                                    [](const Configuration& c) { return c.backend == BackendKind::povray; });
+  if (context.with_povray && backend_in_build(BackendKind::povray)) {
+    std::string why;
+    if (!povray_available(options.povray_executable, &why)) context.povray_unavailable = why;
+  }
+
   Progress progress(options.progress, scenes.size() * configurations.size());
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     progress.start_scene(i, scenes.size(), scenes[i].name);
-    summary.scenes.push_back(run_scene(scenes[i], loaded[i], configurations, gate, options, progress));
+    summary.scenes.push_back(run_scene(scenes[i], loaded[i], configurations, gate, options, context, progress));
   }
   progress.finish();
   tally(summary);

@@ -208,9 +208,11 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
     if (term.fidelity == Fidelity::not_expressible)
       throw model::NotExpressible("povray: " + term.term + ": " + term.why);
   }
-  std::string version;
-  if (!available(options, &version)) throw model::BackendUnavailable("povray: " + version);
-  if (log) log->version = version;
+  if (options.check_version) {
+    std::string version;
+    if (!available(options, &version)) throw model::BackendUnavailable("povray: " + version);
+    if (log) log->version = version;
+  }
   // 16-bit PNG (step 1/65535) when no value can exceed 1. Otherwise both: the PNG where it did
   // not clip (code < 65535), POV-Ray's half-float EXR (relative step 2^-11, ~60× coarser)
   // only where it did: the finest value POV-Ray can give for every pixel, for one extra run.

@@ -11,9 +11,9 @@
 
 namespace shadeproof::harness {
 
-// Whether this build contains the backend ("reference", "fast", "cmd" always).
+// Whether this build contains the backend ("reference", "fast", "povray"; "cmd" always).
 bool backend_in_build(BackendKind backend);
-bool backend_in_build(const std::string& name);  // "reference", "fast", "cmd"; else false
+bool backend_in_build(const std::string& name);  // "reference", "fast", "cmd", "povray"
 const char* backend_name(BackendKind backend);
 
 struct RenderRequest {
@@ -22,7 +22,8 @@ struct RenderRequest {
   std::string output_path;  // {out} of the cmd backend (an EXR it writes)
   int repeat = 1;
   int threads = 0;
-  double time_limit_seconds = 600.0;  // cmd backend: per run
+  double time_limit_seconds = 600.0;  // cmd and povray backends: per run
+  std::string povray_executable = "povray";  // checked once by the runner (povray_available)
 };
 
 struct RenderOutcome {
@@ -37,6 +38,10 @@ struct RenderOutcome {
 // program failing, timing out, writing no EXR) → failed with the reason.
 RenderOutcome render_configuration(const Configuration& configuration,
                                    const RenderRequest& request);
+
+// Whether the POV-Ray executable runs and is POV-Ray 3.7 (false in a build without the povray
+// backend); *why: its version line, or what is wrong.
+bool povray_available(const std::string& executable, std::string* why);
 
 // Median, min and max of the samples (the median of an even count is the mean of the two
 // middle ones).

@@ -8,7 +8,7 @@
 
 namespace shadeproof::harness {
 
-enum class BackendKind { reference, fast, command };
+enum class BackendKind { reference, fast, command, povray };
 
 struct Configuration {
   std::string name;  // "truth", "reference-53", "reference-f32in", "fast-accurate", "cmd", …
@@ -16,6 +16,7 @@ struct Configuration {
   std::string label;             // for people: "reference, double (53 bits)"
   int precision_bits = 0;        // reference: significand bits
   bool inputs_float32 = false;   // reference: every scene number rounded to float32 first
+  bool raycast = false;          // reference: raycast visibility (what POV-Ray is compared to)
   bool fast_mode = false;        // fast: Mode::fast instead of Mode::accurate
   std::string command;           // command: the template, "PROGRAM ARGS {scene} {out}"
 };
@@ -26,12 +27,15 @@ struct Configuration {
 inline constexpr int kFloat32InputsPrecision = 53;
 
 // A configuration name a gate file may use: "truth", "reference-<bits>" (16 ≤ bits),
-// "reference-f32in", "fast-accurate", "fast-fast", "cmd", "cmd-<name>".
+// "reference-f32in", "reference-raycast", "fast-accurate", "fast-fast", "povray", "cmd",
+// "cmd-<name>".
 bool is_configuration_name(const std::string& name);
 
 // The configurations of one run, truth first. `backends` holds tokens of --backends:
 // "reference" (the truth, the lower precisions 24/53/64/113 below the truth, and
-// reference-f32in), "fast" (fast-accurate, fast-fast), or single configuration names.
+// reference-f32in), "fast" (fast-accurate, fast-fast), "povray" (POV-Ray and
+// reference-raycast, the truth in raycast visibility it is compared with), or single
+// configuration names.
 // `commands` holds --backend values "cmd:TEMPLATE" or "NAME=cmd:TEMPLATE". The truth is
 // always included. Throws model::InputError ("--backends", token, problem) for unknown
 // tokens, a duplicate name, or a malformed command.

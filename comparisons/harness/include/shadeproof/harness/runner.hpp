@@ -19,7 +19,8 @@ struct RunOptions {
   int repeat = 1;
   std::string shard;                     // "I/N", empty for the whole suite
   int threads = 0;
-  double command_time_limit = 600.0;
+  double command_time_limit = 600.0;     // cmd and povray backends: seconds per render
+  std::string povray_executable = "povray";  // --povray: looked up on PATH unless it has a '/' 
   bool keep_images = false;              // keep every EXR in out_dir/scenes/<scene>/
   bool plot = true;                      // run reports/tools/plot_error_time.py
   bool progress = true;                  // progress lines on stderr
@@ -27,7 +28,7 @@ struct RunOptions {
 
 // Validates everything first (suite, gate, --backends, --shard, --require) so a bad input
 // costs no rendering; throws model::InputError (exit 2) or model::BackendUnavailable
-// (exit 3, a --require'd backend not in this build). Then renders, compares, writes
+// (exit 3, a --require'd backend not in this build, or povray not installed). Then renders, compares, writes
 // summary.json, junit.xml, report.md, report.html and the plot into out_dir, and returns the
 // exit code: 0 when no gate failed, 1 otherwise.
 int run_suite(const RunOptions& options);

@@ -16,6 +16,9 @@ struct Options {
   std::string executable = "povray";  // looked up on PATH unless it contains a '/'
   double timeout_seconds = 120;       // the process group is killed after this
   bool keep_files = false;            // keep the temporary directory (its path goes to the log)
+  // render() first runs `povray --version` (~0.7 s); a caller that has checked available()
+  // once (the suite runner) turns it off.
+  bool check_version = true;
 };
 
 enum class Fidelity { exact, approximate, not_expressible };
