@@ -81,6 +81,13 @@ TEST_F(HarnessPovray, MissingExecutableSkipsItsPairsAsUnavailable) {
     EXPECT_NE(p.reason.find("unavailable"), std::string::npos) << scene << ": " << p.reason;
     EXPECT_NE(p.reason.find("no-such-povray"), std::string::npos) << p.reason;
   }
+  // The reports show the pair kind with its skips (not hidden among passes).
+  const std::string md = read_text_file((dir_ / "out" / "report.md").string());
+  EXPECT_NE(md.find("| povray vs reference-raycast | 0 | 0 | 0 | 2 | reference-raycast skipped"),
+            std::string::npos) << md;
+  const std::string html = read_text_file((dir_ / "out" / "report.html").string());
+  EXPECT_NE(html.find("<td class=l>povray vs reference-raycast</td><td>0</td><td>0</td><td>0</td>"
+                      "<td>2</td>"), std::string::npos);
 }
 
 TEST_F(HarnessPovray, RequireRefusesAMissingExecutableBeforeRendering) {

@@ -4,6 +4,8 @@
 #include "shadeproof/harness/pair_compare.hpp"
 #include "shadeproof/harness/reports.hpp"
 
+#include <array>
+#include <map>
 #include <sstream>
 
 namespace shadeproof::harness {
@@ -54,6 +56,21 @@ std::string figure(const std::string& src, const std::string& caption) {
          "\"><figcaption>" + xml_escape(caption) + "</figcaption></figure>";
 }
 
+// Verdicts per kind of pair, so POV-Ray's results stand beside fast-vs-reference.
+void pairs_by_kind(std::ostringstream& out, const Summary& s) {
+  std::map<std::string, std::array<int, 4>> counts;  // pass, warn, fail, skipped
+  for (const SceneRecord& scene : s.scenes)
+    for (const PairRecord& p : scene.pairs) ++counts[p.a + " vs " + p.b][static_cast<int>(p.verdict)];
+  if (counts.empty()) return;
+  out << "<table><tr><th class=l>pair</th><th>passed</th><th>warned</th><th>failed</th>"
+         "<th>skipped (not passes)</th></tr>\n";
+  for (const auto& [name, c] : counts) {
+    out << "<tr><td class=l>" << xml_escape(name) << "</td><td>" << c[0] << "</td><td>" << c[1]
+        << "</td><td>" << c[2] << "</td><td>" << c[3] << "</td></tr>\n";
+  }
+  out << "</table>\n";
+}
+
 void summary_section(std::ostringstream& out, const Summary& s) {
   const auto& t = s.totals;
   out << "<h1>shadeproof report: " << (s.exit_code == 0 ? verdict_span(Verdict::pass)
@@ -67,6 +84,7 @@ void summary_section(std::ostringstream& out, const Summary& s) {
          "<th>failed</th><th>skipped (not passes)</th></tr><tr><td>"
       << t.scenes << "</td><td>" << t.pairs << "</td><td>" << t.passed << "</td><td>" << t.warned
       << "</td><td>" << t.failed << "</td><td>" << t.skipped << "</td></tr></table>\n";
+  pairs_by_kind(out, s);
   out << "<table><tr><th class=l>configuration</th><th class=l>what it is</th></tr>\n";
   for (const auto& c : s.configurations) {
     out << "<tr><td class=l>" << xml_escape(c.name) << "</td><td class=l>" << xml_escape(c.label)

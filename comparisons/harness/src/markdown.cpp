@@ -2,6 +2,7 @@
 #include "shadeproof/harness/io_util.hpp"
 #include "shadeproof/harness/reports.hpp"
 
+#include <map>
 #include <sstream>
 
 namespace shadeproof::harness {
@@ -21,6 +22,37 @@ std::string cell(const std::string& text) {
   return out;
 }
 
+// Verdicts per kind of pair ("fast-accurate vs reference-f32in", "povray vs
+// reference-raycast", …), so each backend's results stand beside the others'; a skipped
+// pair's first reason is kept (POV-Ray unavailable, not expressible).
+std::string pairs_table(const Summary& s) {
+  struct Count { int pass = 0, warn = 0, fail = 0, skipped = 0; std::string reason; };
+  std::map<std::string, Count> counts;
+  for (const SceneRecord& scene : s.scenes) {
+    for (const PairRecord& p : scene.pairs) {
+      Count& c = counts[p.a + " vs " + p.b];
+      switch (p.verdict) {
+        case Verdict::pass: ++c.pass; break;
+        case Verdict::warn: ++c.warn; break;
+        case Verdict::fail: ++c.fail; break;
+        case Verdict::skipped:
+          ++c.skipped;
+          if (c.reason.empty()) c.reason = p.reason;
+          break;
+      }
+    }
+  }
+  if (counts.empty()) return {};
+  std::ostringstream out;
+  out << "| pair | passed | warned | failed | skipped | e.g. skipped because |\n"
+      << "|---|---|---|---|---|---|\n";
+  for (const auto& [name, c] : counts) {
+    out << "| " << cell(name) << " | " << c.pass << " | " << c.warn << " | " << c.fail << " | "
+        << c.skipped << " | " << cell(c.reason.substr(0, 160)) << " |\n";
+  }
+  return out.str() + "\n";
+}
+
 }  // namespace
 
 std::string markdown_report(const Summary& s) {
@@ -33,6 +65,7 @@ std::string markdown_report(const Summary& s) {
   if (!s.shard.empty()) out << " Shard " << s.shard << ".";
   if (!s.merged_from.empty()) out << " Merged from " << s.merged_from.size() << " shards.";
   out << " Truth: the reference at " << s.truth_bits << " bits.\n\n";
+  out << pairs_table(s);
 
   int listed = 0, unlisted = 0;
   std::ostringstream rows;
