@@ -1,0 +1,87 @@
+// `shadeproof formulas [--json OUT] [--out DIR] [--samples N] [--seed S]`: the accuracy of
+// every lecture formula, variant by variant, against MPFR at 256 bits (docs/formulas.md).
+#include "command.hpp"
+
+#include "shadeproof/model/errors.hpp"
+#if SHADEPROOF_HAVE_FORMULAS_REPORT
+#include "shadeproof/formulas_report/report.hpp"
+#endif
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace shadeproof::cli {
+namespace {
+
+#if SHADEPROOF_HAVE_FORMULAS_REPORT
+
+struct FormulasArgs {
+  std::string json, out;
+  formulas_report::Options options;
+  bool no_timing = false;
+};
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+  }
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  if (!f) throw model::IoError(path.string() + ": cannot write");
+}
+
+int run(const FormulasArgs& args) {
+  formulas_report::Options options = args.options;
+  options.timing = !args.no_timing;
+  const std::vector<std::string> known = formulas_report::formula_names();
+  for (const std::string& name : options.only)
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw model::InputError("--only", name, "no such formula");
+  const formulas_report::Report report = formulas_report::run(options);
+  const std::string json = formulas_report::to_json(report).dump(1) + "\n";
+  if (!args.json.empty()) write_file(args.json, json);
+  if (!args.out.empty()) {
+    write_file(std::filesystem::path(args.out) / "formulas.md", formulas_report::to_markdown(report));
+    write_file(std::filesystem::path(args.out) / "formulas.json", json);
+  }
+  if (args.json.empty() && args.out.empty()) std::cout << formulas_report::to_markdown(report);
+  return static_cast<int>(model::kExitOk);
+}
+
+Runner setup(CLI::App& app) {
+  auto args = std::make_shared<FormulasArgs>();
+  CLI::App* command = app.add_subcommand(
+      "formulas",
+      "Measure every lecture formula (naive float32, double, the fast path's kernels in both "
+      "modes) against MPFR at 256 bits on seeded random and stiff input sets; write JSON and "
+      "formulas.md.");
+  command->add_option("--json", args->json, "Write the measurements as JSON to this file");
+  command->add_option("--out", args->out, "Write formulas.md and formulas.json into this directory");
+  command->add_option("--samples", args->options.samples, "Points per input set")
+      ->check(CLI::Range(1, 1000000));
+  command->add_option("--seed", args->options.seed, "Seed of every input set's stream");
+  command->add_option("--only", args->options.only, "Only these formulas (by name)");
+  command->add_flag("--no-timing", args->no_timing, "Skip the ns/eval column (fully deterministic output)");
+  return [args] { return run(*args); };
+}
+
+#else
+
+Runner setup(CLI::App& app) {
+  app.add_subcommand("formulas", "Formula accuracy (not in this build: no formulas_report library)");
+  return [] {
+    std::cerr << "error: this build has no formulas_report library\n";
+    return static_cast<int>(model::kExitUnavailable);
+  };
+}
+
+#endif
+
+const bool registered = register_command("formulas", 60, setup);
+
+}  // namespace
+}  // namespace shadeproof::cli

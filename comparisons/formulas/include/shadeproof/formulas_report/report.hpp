@@ -1,0 +1,82 @@
+// `shadeproof formulas`: every lecture formula, in each of its variants, measured against the
+// reference evaluated with MPFR at 256 bits (itself checked against 512 bits), on seeded
+// random input sets and on the named stiff and extreme cases of the catalogue.
+//
+// Errors are ULP distances between float32 values (docs/conventions.md, DESIGN.md): the
+// variant's result (a double result rounded once to float) against the 256-bit reference
+// rounded once to float. Bits of error = log2(1 + ulps). Everything but the timing columns
+// is a function of the options alone.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shadeproof::formulas_report {
+
+struct Options {
+  int samples = 1000;          // points per input set (a set of fixed cases repeats them)
+  std::uint64_t seed = 1;      // every set draws from its own stream derived from this
+  bool timing = true;          // measure ns per evaluation (the only non-deterministic column)
+  std::vector<std::string> only;  // formula names to run; empty: all
+};
+
+// One formula × variant × input set.
+struct Measurement {
+  std::string formula, variant, input_set;
+  std::size_t points = 0;
+  std::size_t compared = 0;         // points whose every output was compared
+  std::size_t special_mismatch = 0; // points where exactly one of variant and reference is NaN
+  std::size_t excluded = 0;         // points outside the variant's convention (see note)
+  double max_ulp = 0, mean_ulp = 0;
+  double max_bits = 0, mean_bits = 0;
+  // Ill-conditioned formulas: the ULP error divided by the condition number κ ≥ 1 of the
+  // problem at that input (what no formulation can beat is about κ ulp).
+  bool conditioned = false;
+  double max_conditioned_ulp = 0;
+  std::vector<std::string> worst_input;  // inputs then parameters, "%.9g" (NaN, inf kept)
+  std::size_t nan_produced = 0, inf_produced = 0;  // points with a NaN / an infinite output
+  double ns_per_eval = -1;                         // < 0: not timed
+};
+
+// The reference at 256 bits against 512 bits on one input set: the fewest bits in which they
+// agree over all points and outputs (relative difference, both-NaN and equal values skipped;
+// capped at 512), and the same plus log2 κ for conditioned formulas.
+struct ReferenceCheck {
+  std::string formula, input_set;
+  double min_agreeing_bits = 512;
+  double min_conditioned_bits = 512;
+};
+
+struct FormulaInfo {
+  std::string name, lecture, inputs, outputs;
+  std::vector<std::string> sets;
+};
+
+struct Report {
+  Options options;
+  std::string machine;  // CPU model and thread count: labels the timing columns
+  std::vector<FormulaInfo> formulas;
+  std::vector<std::string> variants;
+  std::vector<Measurement> rows;
+  std::vector<ReferenceCheck> reference;
+};
+
+// Runs the catalogue. Single-threaded: Boost 1.74's MPFR precision is process-wide.
+Report run(const Options& options);
+
+// The names of every formula of the catalogue, in report order.
+std::vector<std::string> formula_names();
+
+nlohmann::json to_json(const Report& report);
+// reports/formulas.md: a table per formula and a short reading of the results.
+std::string to_markdown(const Report& report);
+
+// The ULP distance of two floats: their distance in the ordered list of floats (±0 equal,
+// infinities the ends of the list). NaN is handled by the caller.
+std::uint64_t ulp_distance(float a, float b);
+
+}  // namespace shadeproof::formulas_report
