@@ -1,6 +1,6 @@
 # comparisons/: the harness libraries and the `shadeproof` command line.
 # Each harness part is a folder with its own CMakeLists.txt defining shadeproof::<part>.
-foreach(part compare harness povray mesa)
+foreach(part compare harness povray mesa formulas)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()
@@ -11,7 +11,7 @@ file(GLOB shadeproof_cli_commands CONFIGURE_DEPENDS cli/cmd_*.cpp)
 add_executable(shadeproof cli/main.cpp cli/command.cpp ${shadeproof_cli_commands})
 target_include_directories(shadeproof PRIVATE cli ${PROJECT_SOURCE_DIR}/reference/model/include)
 target_link_libraries(shadeproof PRIVATE CLI11::CLI11 shadeproof::warnings shadeproof::opt_reference)
-foreach(lib model reference fast compare harness povray mesa)
+foreach(lib model reference fast compare harness povray mesa formulas_report)
   if(TARGET shadeproof::${lib})
     target_link_libraries(shadeproof PRIVATE shadeproof::${lib})
     string(TOUPPER ${lib} LIB)

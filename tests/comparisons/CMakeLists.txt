@@ -3,7 +3,7 @@ file(GLOB comparisons_test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(comparisons_tests ${comparisons_test_sources})
 target_link_libraries(comparisons_tests PRIVATE ZLIB::ZLIB
   shadeproof::model OpenEXR::OpenEXR PNG::PNG GTest::gtest_main shadeproof::warnings)
-foreach(lib compare harness)
+foreach(lib compare harness formulas_report)
   if(TARGET shadeproof::${lib})
     target_link_libraries(comparisons_tests PRIVATE shadeproof::${lib})
   endif()
