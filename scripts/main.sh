@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, then run the standard suite
-# (comparisons/scenes/) with every backend of this build, compare, time and gate it, and write
+# (comparisons/scenes/) with the reference, the fast path and POV-Ray, compare, time and gate it,
+# and write
 # the reports into ./out/run/ (report.html, report.md, summary.json, junit.xml).
 # Exit code: that of `shadeproof run` (0 gate passed, 1 a gate failed, 2 bad input, 3 a
 # required backend unavailable). Extra arguments go to `shadeproof run`.
@@ -10,6 +11,7 @@ build="${SHADEPROOF_BUILD_DIR:-$root/build}"
 out="${SHADEPROOF_OUT:-$root/out/run}"
 bash "$root/scripts/build.sh"
 status=0
-"$build/shadeproof" run --suite "$root/comparisons/scenes" --out "$out" "$@" || status=$?
+"$build/shadeproof" run --suite "$root/comparisons/scenes" --out "$out" \
+  --backends reference,fast,povray "$@" || status=$?
 echo "main: report in $out/report.html (summary: $out/report.md)"
 exit $status
