@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
                 R"({"version": 1, "why": "w", "default": {"why": "d", "pairs": []},
                     "scenes": {"cube": {"pairs": []}}})",
                 "/scenes/cube", "'why'"}),
-    [](const ::testing::TestParamInfo<BadGate>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<BadGate>& param_info) { return std::string(param_info.param.name); });
 
 // The checked-in gate of the standard suite is valid against the suite's scenes.
 TEST(HarnessGate, StandardSuiteGateIsValid) {

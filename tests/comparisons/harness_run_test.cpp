@@ -164,7 +164,9 @@ TEST_F(HarnessRun, MergedShardsEqualTheWholeRun) {
   EXPECT_EQ(without_timings(merged), without_timings(whole));
   for (const auto& scene : merged.scenes) {
     for (const auto& r : scene.renders) {
-      if (!r.preview.empty()) EXPECT_TRUE(fs::exists(dir_ / "merged" / r.preview)) << r.preview;
+      if (!r.preview.empty()) {
+        EXPECT_TRUE(fs::exists(dir_ / "merged" / r.preview)) << r.preview;
+      }
     }
   }
   // The same shard twice is refused: a scene would be counted twice.
