@@ -11,6 +11,7 @@
 #define SHADEPROOF_FAST_SHADE_INL_H_
 #endif
 
+#include "faults.hpp"
 #include "frame.hpp"
 #include "kernels-inl.h"
 
@@ -89,13 +90,16 @@ template <SpecKind kSpec, bool kAccurate, class D>
 HWY_INLINE V3<D> Specular(D d, const DrawParams& p, const V3<D>& N, const V3<D>& L,
                           const V3<D>& V, VF<D> NoL, VF<D> NoV) {
   if constexpr (kSpec == SpecKind::phong) {
-    const V3<D> R = {hn::MulSub(hn::Add(NoL, NoL), N.x, L.x),
-                     hn::MulSub(hn::Add(NoL, NoL), N.y, L.y),
-                     hn::MulSub(hn::Add(NoL, NoL), N.z, L.z)};  // R = 2(N·L)N − L
+    V3<D> R = {hn::MulSub(hn::Add(NoL, NoL), N.x, L.x),
+               hn::MulSub(hn::Add(NoL, NoL), N.y, L.y),
+               hn::MulSub(hn::Add(NoL, NoL), N.z, L.z)};  // R = 2(N·L)N − L
+    if (SHADEPROOF_FAULT(kReflectSign))  // R = 2(N·L)N + L
+      R = Add3<D>(Scale3<D>(hn::Add(NoL, NoL), N), L);
     const VF<D> s = PhongSpecular<kAccurate>(d, R, V, p.shininess);
     return {s, s, s};
   } else {
-    const V3<D> H = Normalize<kAccurate>(d, Add3<D>(L, V));
+    V3<D> H = Normalize<kAccurate>(d, Add3<D>(L, V));
+    if (SHADEPROOF_FAULT(kHalfwayUnnormalised)) H = Add3<D>(L, V);  // H = L + V
     const VF<D> NoH = Dot<D>(N, H);
     if constexpr (kSpec == SpecKind::blinn) {
       const VF<D> s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)),
@@ -151,6 +155,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     // The interpolated normal as given (accurate mode forms its cosines from it) and unit.
     V3<D> Nraw = {hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)};
     V3<D> Nrm = Normalize<kAccurate>(d, Nraw);
+    if (SHADEPROOF_FAULT(kNormalNotRenormalised)) Nrm = Nraw;  // |N| < 1 inside a triangle
     V3<D> V, to_eye = Nraw;
     const V3<D> eye = {hn::Set(d, p.eye[0]), hn::Set(d, p.eye[1]), hn::Set(d, p.eye[2])};
     const V3<D> view_dir = {hn::Set(d, p.view_dir[0]), hn::Set(d, p.view_dir[1]),
@@ -211,21 +216,27 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
           const bool on = light.attenuated;
           att = Attenuation<kAccurate>(d, dist, on ? light.k0 : 1.0f, on ? light.k1 : 0.0f,
                                        on ? light.k2 : 0.0f, on ? light.att_max : 1.0f);
+          if (SHADEPROOF_FAULT(kAttenuationK1K2Swapped) && on)  // 1/(k0 + k2·d + k1·d²)
+            att = Attenuation<kAccurate>(d, dist, light.k0, light.k2, light.k1, light.att_max);
         }
       }
       const VF<D> NoL = cosine(L, to_light, &to_light_lo);
-      const VF<D> diffuse = Lambert(d, NoL);
+      const VF<D> diffuse = SHADEPROOF_FAULT(kNdotLUnclamped) ? NoL : Lambert(d, NoL);
       V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
                     hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
                     hn::MulAdd(hn::Set(d, light.diffuse[2]), diffuse, hn::Set(d, light.ambient[2]))};
       if constexpr (kGeneric || kSpec != SpecKind::none) {
-        const V3<D> s = kGeneric ? SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV)
-                                 : Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
-        const auto lit = hn::Gt(NoL, zero);  // spec = 0 where N·L ≤ 0
+        V3<D> s = kGeneric ? SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV)
+                           : Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+        if (SHADEPROOF_FAULT(kSpecularDropped)) s = {zero, zero, zero};
+        auto lit = hn::Gt(NoL, zero);  // spec = 0 where N·L ≤ 0
+        if (SHADEPROOF_FAULT(kSpecularBehindLight)) lit = hn::Eq(NoL, NoL);  // every lane
         term.x = hn::MulAdd(hn::Set(d, light.specular[0]), hn::IfThenElseZero(lit, s.x), term.x);
         term.y = hn::MulAdd(hn::Set(d, light.specular[1]), hn::IfThenElseZero(lit, s.y), term.y);
         term.z = hn::MulAdd(hn::Set(d, light.specular[2]), hn::IfThenElseZero(lit, s.z), term.z);
       }
+      if (SHADEPROOF_FAULT(kAttenuationOnAmbient) && &light == p.lights.data())
+        I = Scale3<D>(att, I);  // f_att·(E + Ka⊗Ia): the global ambient inside the sum
       I = {hn::MulAdd(att, term.x, I.x), hn::MulAdd(att, term.y, I.y),
            hn::MulAdd(att, term.z, I.z)};
     }
@@ -237,7 +248,8 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
       }
       if (p.sky.present && p.refract > 0) {
-        const V3<D> T = Normalize<kAccurate>(d, RefractView(d, Nrm, V, NoV, p.ior));
+        const float eta = SHADEPROOF_FAULT(kRefractEtaInverted) ? 1.0f / p.ior : p.ior;
+        const V3<D> T = Normalize<kAccurate>(d, RefractView(d, Nrm, V, NoV, eta));
         const V3<D> e = SkyColour(d, p.sky, T);
         const VF<D> k = hn::Set(d, p.refract);
         I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
