@@ -3,6 +3,7 @@
 #include "shadeproof/fast/fast_renderer.hpp"
 
 #include "backend.hpp"
+#include "faults.hpp"
 #include "frame.hpp"
 
 #include "shadeproof/model/errors.hpp"
@@ -33,6 +34,7 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
 
 void render_into(const model::Scene& scene, const Options& options, model::Image& image,
                  Log* log) {
+  faults::select_fault_from_environment();  // fault-injection build only; else nothing
   const auto start = std::chrono::steady_clock::now();
   const detail::Backend* backend = detail::backend_for(options.target);
   if (backend == nullptr)
