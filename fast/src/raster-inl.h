@@ -134,7 +134,7 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
       if (hn::AllFalse(d, m)) return;
       // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
       VF<D> b[3];
-      if (draw.screen_interpolation) {
+      if (draw.screen_interpolation || SHADEPROOF_FAULT(kAffineInterpolation)) {
         for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, tri.b[i], x, y, lo, iota);
       } else {
         const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, lo, iota));
