@@ -2,6 +2,7 @@
 // Plain C++: 64-bit integer arithmetic, no rounding anywhere, so coverage is exact.
 #pragma once
 
+#include "faults.hpp"
 #include "frame.hpp"
 
 #include <algorithm>
@@ -27,7 +28,8 @@ inline bool row_span(const Triangle& tri, int y, int x_min, int x_max, int& lo, 
     const int i = e, j = e == 2 ? 0 : e + 1;
     const std::int64_t dX = std::int64_t{tri.X[j]} - tri.X[i];
     const std::int64_t dY = std::int64_t{tri.Y[j]} - tri.Y[i];
-    const std::int64_t t = (tri.top_left >> e) & 1 ? 0 : -1;
+    std::int64_t t = (tri.top_left >> e) & 1 ? 0 : -1;
+    if (SHADEPROOF_FAULT(kFillRuleRightEdge) && dY < 0) t = 0;  // right edge's −1 bias lost
     const std::int64_t K = dX * (py - tri.Y[i]) - dY * (128 - std::int64_t{tri.X[i]});
     if (dY == 0) {
       if (K > t) return false;
