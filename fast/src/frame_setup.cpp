@@ -1,5 +1,6 @@
 // Frame set-up: the camera basis, and per object the shading parameters (rounded to float32
 // once, from products formed in double) and the world-space vertices.
+#include "faults.hpp"
 #include "frame.hpp"
 
 #include "shadeproof/model/errors.hpp"
@@ -66,6 +67,7 @@ DrawParams draw_params(const model::Scene& scene, const model::Material& m,
   p.environment = scene.environment.kind == model::EnvironmentKind::sky &&
                   (m.reflect > 0 || m.refract > 0);
   store(p.base, m.emission + m.ambient.cwiseProduct(scene.global_ambient));
+  if (SHADEPROOF_FAULT(kEmissionOmitted)) store(p.base, m.ambient.cwiseProduct(scene.global_ambient));
   p.shininess = static_cast<float>(m.shininess);
   p.roughness = static_cast<float>(m.cook_torrance.roughness);
   store(p.f0, m.cook_torrance.f0);
