@@ -90,9 +90,11 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
   o.generic_kernel = generic;
   o.threads = static_cast<int>(state.range(0));
   Log log;
-  model::Image image;  // reused: the frame, not the allocation of its output, is measured
+  // Image and working memory reused: the frame, not the allocation of its buffers, is measured.
+  model::Image image;
+  Renderer renderer;
   for (auto _ : state) {
-    render_into(scene, o, image, &log);
+    renderer.render_into(scene, o, image, &log);
     benchmark::DoNotOptimize(image.r.data());
   }
   const double frames = static_cast<double>(state.iterations());
@@ -107,13 +109,15 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
 }
 
 // The set-up stages in double: frame (vertices, normals), triangles, binning.
+// All threads, the frame reused as Renderer does.
 void BM_Setup(benchmark::State& state, const model::Scene& scene) {
+  detail::Frame f;
   for (auto _ : state) {
-    detail::Frame f = detail::prepare_frame(scene, Mode::accurate);
+    detail::prepare_frame(scene, Mode::accurate, f);
     for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
     detail::setup_triangles(f);
     detail::bin_triangles(f);
-    benchmark::DoNotOptimize(f.bins.data());
+    benchmark::DoNotOptimize(f.bin_items.data());
   }
   state.counters["triangles/s"] = benchmark::Counter(
       static_cast<double>(model::primitive_count(scene)) * static_cast<double>(state.iterations()),

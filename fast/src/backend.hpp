@@ -16,8 +16,9 @@ struct Backend {
   const char* name;  // Highway's target name, e.g. "AVX3"
   // Per-vertex (Gouraud) and per-face (flat) lighting, SIMD over the vertices.
   void (*light_vertices)(Frame& frame);
-  // Rasterize, shade and store every tile, over `threads` threads (0: all).
-  void (*render_tiles)(const Frame& frame, model::Image& image, int threads, TileCounts* counts);
+  // Rasterize, shade and store every tile of the workspace's frame, in parallel (in the
+  // caller's task arena), with the workspace's per-thread scratch.
+  void (*render_tiles)(Workspace& workspace, model::Image& image, TileCounts* counts);
   // The shading kernel of `key` over n points (n a multiple of `lanes`), for benchmarks;
   // in: 9 channels as ShadePoints (shade-inl.h), the offsets may be null.
   void (*shade_points)(const KernelKey& key, const DrawParams& params, std::size_t n,

@@ -5,12 +5,15 @@
 #include "backend.hpp"
 #include "faults.hpp"
 #include "frame.hpp"
+#include "tile.hpp"
 
 #include "shadeproof/model/errors.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <set>
+
+#include <tbb/task_arena.h>
 
 namespace shadeproof::fast {
 
@@ -34,6 +37,17 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
 
 void render_into(const model::Scene& scene, const Options& options, model::Image& image,
                  Log* log) {
+  Renderer renderer;
+  renderer.render_into(scene, options, image, log);
+}
+
+Renderer::Renderer() : workspace_(std::make_unique<detail::Workspace>()) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+void Renderer::render_into(const model::Scene& scene, const Options& options,
+                           model::Image& image, Log* log) {
   faults::select_fault_from_environment();  // fault-injection build only; else nothing
   const auto start = std::chrono::steady_clock::now();
   const detail::Backend* backend = detail::backend_for(options.target);
@@ -41,18 +55,27 @@ void render_into(const model::Scene& scene, const Options& options, model::Image
     throw model::NotExpressible(std::string("the fast rasterizer's target '") +
                                 target_name(options.target) +
                                 "' is not supported by this CPU or build");
-  detail::Frame frame = detail::prepare_frame(scene, options.mode);
-  if (options.generic_kernel)
-    for (auto& draw : frame.draws) draw.key.generic = true;
-  backend->light_vertices(frame);
-  detail::setup_triangles(frame);
-  detail::bin_triangles(frame);
-
-  if (image.width != frame.width || image.height != frame.height ||
-      image.pixel_count() != static_cast<std::size_t>(frame.width) * frame.height)
-    image.resize(frame.width, frame.height);
+  detail::Frame& frame = workspace_->frame;
   detail::TileCounts counts;
-  backend->render_tiles(frame, image, options.threads, &counts);
+  // Every stage runs in one arena of `threads` threads; none of them depends on the count.
+  auto run = [&] {
+    detail::prepare_frame(scene, options.mode, frame);
+    if (options.generic_kernel)
+      for (auto& draw : frame.draws) draw.key.generic = true;
+    backend->light_vertices(frame);
+    detail::setup_triangles(frame);
+    detail::bin_triangles(frame);
+    if (image.width != frame.width || image.height != frame.height ||
+        image.pixel_count() != static_cast<std::size_t>(frame.width) * frame.height)
+      image.resize(frame.width, frame.height);
+    backend->render_tiles(*workspace_, image, &counts);
+  };
+  if (options.threads > 0) {
+    tbb::task_arena arena(options.threads);
+    arena.execute(run);
+  } else {
+    run();
+  }
 
   if (log != nullptr) {
     log->target = backend->name;

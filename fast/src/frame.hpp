@@ -134,13 +134,32 @@ struct Frame {
   std::vector<Triangle> triangles;  // ascending primitive id
   std::vector<float> attributes;
   int tiles_x = 0, tiles_y = 0;
-  std::vector<std::vector<std::uint32_t>> bins;  // per tile, triangle indices ascending
+  // Bins in one array: tile t lists bin_items[bin_start[t] .. bin_start[t + 1]), triangle
+  // indices ascending.
+  std::vector<std::uint32_t> bin_start;
+  std::vector<std::uint32_t> bin_items;
+  std::vector<std::uint32_t> bin_cursor;  // binning's scratch, per chunk and tile
   Counters counters;
+
+  struct Bin {
+    const std::uint32_t* first;
+    const std::uint32_t* last;
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return last; }
+    std::size_t size() const { return static_cast<std::size_t>(last - first); }
+  };
+  Bin bin(int tile) const {
+    const std::uint32_t* items = bin_items.data();
+    return {items + bin_start[static_cast<std::size_t>(tile)],
+            items + bin_start[static_cast<std::size_t>(tile) + 1]};
+  }
 };
 
 // Stages in plain C++ (double precision where the conventions need exactness).
 // frame_setup.cpp: camera, draws, shading parameters, world vertices. Throws NotExpressible.
 Frame prepare_frame(const model::Scene& scene, Mode mode);
+// The same into an existing frame, whose vectors keep their capacity (Workspace).
+void prepare_frame(const model::Scene& scene, Mode mode, Frame& frame);
 // normals.cpp: the lecture's vertex normals n = Σnᵢ/|Σnᵢ| (average, area, angle weights).
 std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
                                         const model::Mesh& mesh, model::VertexWeighting w);

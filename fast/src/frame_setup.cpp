@@ -6,6 +6,8 @@
 #include "shadeproof/model/errors.hpp"
 
 #include <Eigen/Geometry>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <limits>
@@ -91,16 +93,6 @@ DrawParams draw_params(const model::Scene& scene, const model::Material& m,
   return p;
 }
 
-// Object → world: positions by the affine transform, normals by the inverse transpose of
-// its upper 3×3, renormalised.
-std::vector<Vec3> transformed_normals(const std::vector<Vec3>& normals, const model::Mat4& t) {
-  const Eigen::Matrix3d normal_matrix = t.topLeftCorner<3, 3>().inverse().transpose();
-  std::vector<Vec3> out;
-  out.reserve(normals.size());
-  for (const auto& n : normals) out.push_back((normal_matrix * n).normalized());
-  return out;
-}
-
 // The lecture's face normal n = (p1 − p0)×(p2 − p0)/|…| of a world-space triangle.
 Vec3 face_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
   return (p1 - p0).cross(p2 - p0).normalized();
@@ -108,46 +100,68 @@ Vec3 face_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
 
 // The vertices as shaded are eye-relative, P − eye, formed in double and rounded once: the
 // float32 shading then sees small numbers near the viewer however far the scene is from the
-// origin (light positions are shifted alike in draw_light).
+// origin (light positions are shifted alike in draw_light). Written in place into the
+// draw's vectors (kept from frame to frame), in parallel over vertices (each one alone).
 void world_vertices(Draw& draw, const Vec3& eye) {
   const model::Object& object = *draw.object;
   const model::Mesh& mesh = object.mesh;
-  draw.positions.clear();
-  draw.positions.reserve(mesh.positions.size());
-  for (const auto& p : mesh.positions)
-    draw.positions.push_back((object.transform * p.homogeneous()).head<3>());
-  std::vector<Vec3> pos;
-  pos.reserve(draw.positions.size());
-  for (const auto& p : draw.positions) pos.push_back(p - eye);
+  const std::size_t count = mesh.positions.size();
+  draw.positions.resize(count);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v != r.end(); ++v)
+                        draw.positions[v] =
+                            (object.transform * mesh.positions[v].homogeneous()).head<3>();
+                    });
+  auto pos = [&](std::size_t v) { return Vec3(draw.positions[v] - eye); };
 
   draw.vertices.clear();
   if (draw.shading == model::Shading::flat) {
     // Flat: lit once per triangle at p0 with the face normal.
     for (const auto& t : mesh.triangles)
-      draw.vertices.push_back({pos[t[0]], face_normal(pos[t[0]], pos[t[1]], pos[t[2]])});
+      draw.vertices.push_back({pos(t[0]), face_normal(pos(t[0]), pos(t[1]), pos(t[2]))});
     return;
   }
   if (object.normals == model::NormalSource::face) {
     draw.per_corner = true;
     for (const auto& t : mesh.triangles) {
-      const Vec3 n = face_normal(pos[t[0]], pos[t[1]], pos[t[2]]);
-      for (int c = 0; c < 3; ++c) draw.vertices.push_back({pos[t[c]], n});
+      const Vec3 n = face_normal(pos(t[0]), pos(t[1]), pos(t[2]));
+      for (int c = 0; c < 3; ++c) draw.vertices.push_back({pos(t[c]), n});
     }
     return;
   }
-  std::vector<Vec3> normals;
+  const std::vector<Vec3>* given = nullptr;
   if (object.normals == model::NormalSource::file && !mesh.file_normals.empty())
-    normals = transformed_normals(mesh.file_normals, object.transform);
+    given = &mesh.file_normals;
   else if (object.normals == model::NormalSource::analytic && !mesh.analytic_normals.empty())
-    normals = transformed_normals(mesh.analytic_normals, object.transform);
-  else
-    normals = vertex_normals(pos, mesh, object.vertex_weighting);
-  for (std::size_t v = 0; v < pos.size(); ++v) draw.vertices.push_back({pos[v], normals[v]});
+    given = &mesh.analytic_normals;
+  draw.vertices.resize(count);
+  if (given != nullptr) {
+    // By the inverse transpose of the transform's upper 3×3, renormalised.
+    const Eigen::Matrix3d normal_matrix =
+        object.transform.topLeftCorner<3, 3>().inverse().transpose();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t v = r.begin(); v != r.end(); ++v)
+                          draw.vertices[v] = {pos(v), (normal_matrix * (*given)[v]).normalized()};
+                      });
+    return;
+  }
+  std::vector<Vec3> eye_relative(count);
+  for (std::size_t v = 0; v < count; ++v) eye_relative[v] = pos(v);
+  const std::vector<Vec3> normals = vertex_normals(eye_relative, mesh, object.vertex_weighting);
+  for (std::size_t v = 0; v < count; ++v) draw.vertices[v] = {eye_relative[v], normals[v]};
 }
 
 }  // namespace
 
 Frame prepare_frame(const model::Scene& scene, Mode mode) {
+  Frame f;
+  prepare_frame(scene, mode, f);
+  return f;
+}
+
+void prepare_frame(const model::Scene& scene, Mode mode, Frame& f) {
   if (scene.trace)
     throw model::NotExpressible(scene.path + ": the fast rasterizer cannot trace reflection "
                                 "or refraction (scene sets `trace`)");
@@ -155,7 +169,6 @@ Frame prepare_frame(const model::Scene& scene, Mode mode) {
     if (scene.objects[i].kind == model::ObjectKind::sphere)
       throw model::NotExpressible(scene.path + ": /objects/" + std::to_string(i) +
                                   ": the fast rasterizer cannot draw an analytic sphere");
-  Frame f;
   const auto& cam = scene.camera;
   f.width = cam.width;
   f.height = cam.height;
@@ -171,10 +184,13 @@ Frame prepare_frame(const model::Scene& scene, Mode mode) {
   f.aspect = static_cast<double>(cam.width) / cam.height;
   f.accurate = mode == Mode::accurate;
 
+  f.counters = {};
+  f.draws.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const model::Object& object = scene.objects[i];
-    Draw draw;
+    Draw& draw = f.draws[i];
     draw.object = &object;
+    draw.per_corner = false;
     draw.shading = object.shading;
     draw.screen_interpolation = object.interpolation == model::Interpolation::screen;
     draw.first_id = model::first_primitive_id(scene, i);
@@ -182,9 +198,7 @@ Frame prepare_frame(const model::Scene& scene, Mode mode) {
     draw.key = {draw.params.spec, draw.params.local_viewer, draw.params.environment,
                 f.accurate, false};
     world_vertices(draw, cam.eye);
-    f.draws.push_back(std::move(draw));
   }
-  return f;
 }
 
 const char* spec_kind_name(SpecKind kind) {

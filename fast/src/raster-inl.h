@@ -64,7 +64,7 @@ HWY_INLINE void ForEachSpanVector(D d, const Triangle& tri, const TileRect& r, B
   }
 }
 
-inline void VisibilityPass(const detail::Frame& f, const std::vector<std::uint32_t>& bin,
+inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin,
                            const TileRect& r, TileScratch& s) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
@@ -104,7 +104,7 @@ inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
   s.queued = 0;
 }
 
-inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>& bin,
+inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
                         const TileRect& r, TileScratch& s) {
   using D = hn::ScalableTag<float>;
   const D d;
@@ -178,34 +178,54 @@ inline void ShadingPass(const detail::Frame& f, const std::vector<std::uint32_t>
 }
 
 // Writes every channel of the tile's pixels: colour where covered, the background elsewhere
-// (so an image can be reused from frame to frame, render_into).
+// (so an image can be reused from frame to frame, render_into). The image is planar like the
+// tile's buffers, so each row goes out as whole vectors per channel; the depth buffer is
+// already +inf wherever no triangle won (VisibilityPass writes depth and id together).
 inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScratch& s,
                       model::Image& image, detail::TileCounts& counts) {
+  using D = hn::ScalableTag<float>;
+  const D d;
+  const hn::RebindToUnsigned<D> du;
+  const int N = static_cast<int>(hn::Lanes(d));
+  const VF<D> background[3] = {hn::Set(d, f.background[0]), hn::Set(d, f.background[1]),
+                               hn::Set(d, f.background[2])};
+  const VF<D> one = hn::Set(d, 1.0f), zero = hn::Zero(d);
+  float* out_rgb[3] = {image.r.data(), image.g.data(), image.b.data()};
+  const int width = r.x1 - r.x0 + 1;
+  std::size_t covered = 0, nonfinite = 0;
   for (int y = r.y0; y <= r.y1; ++y) {
-    for (int x = r.x0; x <= r.x1; ++x) {
-      const std::size_t i = r.local(x, y), o = image.index(x, y);
-      const std::uint32_t id = s.id[i];
-      if (id == 0) {
-        image.r[o] = f.background[0];
-        image.g[o] = f.background[1];
-        image.b[o] = f.background[2];
-        image.coverage[o] = 0.0f;
-        image.id[o] = 0;
-        image.depth[o] = std::numeric_limits<float>::infinity();
-        continue;
+    const std::size_t row = r.local(r.x0, y), out_row = image.index(r.x0, y);
+    for (int x = 0; x < width; x += N) {
+      const std::size_t i = row + static_cast<std::size_t>(x);
+      const std::size_t o = out_row + static_cast<std::size_t>(x);
+      const auto id = hn::LoadU(du, s.id + i);
+      const auto hit = hn::RebindMask(d, hn::Ne(id, hn::Zero(du)));
+      VF<D> rgb[3];
+      for (int c = 0; c < 3; ++c) rgb[c] = hn::IfThenElse(hit, hn::LoadU(d, s.rgb[c] + i), background[c]);
+      const VF<D> depth = hn::LoadU(d, s.depth + i);
+      const VF<D> coverage = hn::IfThenElse(hit, one, zero);
+      const auto finite =
+          hn::And(hn::IsFinite(rgb[0]), hn::And(hn::IsFinite(rgb[1]), hn::IsFinite(rgb[2])));
+      if (x + N <= width) {
+        for (int c = 0; c < 3; ++c) hn::StoreU(rgb[c], d, out_rgb[c] + o);
+        hn::StoreU(coverage, d, image.coverage.data() + o);
+        hn::StoreU(id, du, image.id.data() + o);
+        hn::StoreU(depth, d, image.depth.data() + o);
+        covered += hn::CountTrue(d, hit);
+        nonfinite += hn::CountTrue(d, hn::AndNot(finite, hit));
+      } else {  // the row's last, partial vector
+        const auto tail = hn::FirstN(d, static_cast<std::size_t>(width - x));
+        for (int c = 0; c < 3; ++c) hn::BlendedStore(rgb[c], tail, d, out_rgb[c] + o);
+        hn::BlendedStore(coverage, tail, d, image.coverage.data() + o);
+        hn::BlendedStore(id, hn::RebindMask(du, tail), du, image.id.data() + o);
+        hn::BlendedStore(depth, tail, d, image.depth.data() + o);
+        covered += hn::CountTrue(d, hn::And(hit, tail));
+        nonfinite += hn::CountTrue(d, hn::And(hn::AndNot(finite, hit), tail));
       }
-      image.r[o] = s.rgb[0][i];
-      image.g[o] = s.rgb[1][i];
-      image.b[o] = s.rgb[2][i];
-      image.coverage[o] = 1.0f;
-      image.id[o] = id;
-      image.depth[o] = s.depth[i];
-      ++counts.covered;
-      if (!(std::isfinite(s.rgb[0][i]) && std::isfinite(s.rgb[1][i]) &&
-            std::isfinite(s.rgb[2][i])))
-        ++counts.nonfinite;
     }
   }
+  counts.covered += covered;
+  counts.nonfinite += nonfinite;
 }
 
 inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::Image& image,
@@ -214,7 +234,7 @@ inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::
   const TileRect r = {tx * kTileSize, ty * kTileSize,
                       std::min(f.width, (tx + 1) * kTileSize) - 1,
                       std::min(f.height, (ty + 1) * kTileSize) - 1};
-  const auto& bin = f.bins[static_cast<std::size_t>(tile)];
+  const detail::Frame::Bin bin = f.bin(tile);
   VisibilityPass(f, bin, r, s);
   ShadingPass(f, bin, r, s);
   StoreTile(f, r, s, image, counts);

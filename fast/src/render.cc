@@ -10,9 +10,7 @@
 #include "raster-inl.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <memory>
 
@@ -45,27 +43,17 @@ void LightVertices(detail::Frame& f) {
   }
 }
 
-// Tiles in parallel; each tile's pixels depend only on its bin, so the image is identical
-// for any thread count.
-void RenderTiles(const detail::Frame& f, model::Image& image, int threads,
-                 detail::TileCounts* counts) {
+// Tiles in parallel (in the caller's task arena); each tile's pixels depend only on its bin,
+// so the image is identical for any thread count.
+void RenderTiles(detail::Workspace& w, model::Image& image, detail::TileCounts* counts) {
+  const detail::Frame& f = w.frame;
   const int tiles = f.tiles_x * f.tiles_y;
   std::vector<detail::TileCounts> per_tile(static_cast<std::size_t>(tiles));
-  tbb::enumerable_thread_specific<std::unique_ptr<detail::TileScratch>> scratch(
-      [] { return std::make_unique<detail::TileScratch>(); });
-  auto run = [&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
-      detail::TileScratch& s = *scratch.local();
-      for (int t = r.begin(); t != r.end(); ++t)
-        RenderTile(f, t, s, image, per_tile[static_cast<std::size_t>(t)]);
-    });
-  };
-  if (threads > 0) {
-    tbb::task_arena arena(threads);
-    arena.execute(run);
-  } else {
-    run();
-  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
+    detail::TileScratch& s = *w.scratch.local();
+    for (int t = r.begin(); t != r.end(); ++t)
+      RenderTile(f, t, s, image, per_tile[static_cast<std::size_t>(t)]);
+  });
   for (const auto& c : per_tile) {
     counts->covered += c.covered;
     counts->nonfinite += c.nonfinite;

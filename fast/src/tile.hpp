@@ -4,8 +4,11 @@
 
 #include "frame.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 namespace shadeproof::fast::detail {
 
@@ -34,6 +37,15 @@ struct alignas(64) TileScratch {
 struct TileCounts {
   std::uint64_t covered = 0;
   std::uint64_t nonfinite = 0;
+};
+
+// What a Renderer keeps from frame to frame: the frame's vectors (cleared, never shrunk) and
+// one tile scratch per worker thread, so that a repeated frame allocates nothing and takes no
+// page faults (each scratch is first touched by the thread that uses it).
+struct Workspace {
+  Frame frame;
+  tbb::enumerable_thread_specific<std::unique_ptr<TileScratch>> scratch{
+      [] { return std::make_unique<TileScratch>(); }};
 };
 
 }  // namespace shadeproof::fast::detail

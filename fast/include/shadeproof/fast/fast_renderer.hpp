@@ -7,10 +7,14 @@
 #include "shadeproof/model/scene.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace shadeproof::fast {
+namespace detail {
+struct Workspace;
+}
 
 enum class Mode { accurate, fast };
 // automatic: the best target this CPU supports; scalar: Highway's portable fallback.
@@ -47,6 +51,24 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log 
 // fresh 1080p image costs its page faults on every call.
 void render_into(const model::Scene& scene, const Options& options, model::Image& image,
                  Log* log = nullptr);
+
+// Renders frame after frame with the same working memory: the set-up's vectors, the bins and
+// one tile scratch per thread are kept between calls (cleared, never shrunk), so a repeated
+// frame allocates nothing and takes no page faults. One frame at a time per Renderer; the
+// images are the same as render()'s.
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  // As fast::render_into, with this renderer's working memory.
+  void render_into(const model::Scene& scene, const Options& options, model::Image& image,
+                   Log* log = nullptr);
+
+ private:
+  std::unique_ptr<detail::Workspace> workspace_;
+};
 
 // The targets this build can run on this CPU, best first (always ends with scalar).
 std::vector<Target> supported_targets();
