@@ -93,6 +93,7 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
   // Image and working memory reused: the frame, not the allocation of its buffers, is measured.
   model::Image image;
   Renderer renderer;
+  renderer.render_into(scene, o, image, &log);  // warm-up: first touch of every buffer
   for (auto _ : state) {
     renderer.render_into(scene, o, image, &log);
     benchmark::DoNotOptimize(image.r.data());
@@ -112,6 +113,10 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
 // All threads, the frame reused as Renderer does.
 void BM_Setup(benchmark::State& state, const model::Scene& scene) {
   detail::Frame f;
+  detail::prepare_frame(scene, Mode::accurate, f);  // warm-up: first touch of every buffer
+  for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
+  detail::setup_triangles(f);
+  detail::bin_triangles(f);
   for (auto _ : state) {
     detail::prepare_frame(scene, Mode::accurate, f);
     for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});

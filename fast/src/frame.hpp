@@ -117,6 +117,15 @@ inline constexpr int kPhongAttributes = 21;
 inline constexpr int kGouraudAttributes = 9;
 inline constexpr int kFlatAttributes = 3;
 
+// A mesh vertex as the triangle set-up sees it: view space (x, y, w = depth) and, when in
+// front of the near plane and inside the guard band, its snapped position (1/256 pixel).
+struct ProjectedVertex {
+  double x = 0, y = 0, w = 0;
+  std::int32_t X = 0, Y = 0;
+  bool behind = false;   // w < near: its triangles are clipped and re-projected
+  bool outside = false;  // snapped outside the guard band (or NaN)
+};
+
 struct Counters {
   std::uint64_t triangles = 0, zero_area = 0, culled = 0, clipped = 0, dropped = 0;
 };
@@ -139,6 +148,7 @@ struct Frame {
   std::vector<std::uint32_t> bin_start;
   std::vector<std::uint32_t> bin_items;
   std::vector<std::uint32_t> bin_cursor;  // binning's scratch, per chunk and tile
+  std::vector<ProjectedVertex> projected;  // the set-up's scratch, per vertex of one draw
   Counters counters;
 
   struct Bin {

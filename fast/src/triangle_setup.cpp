@@ -2,7 +2,14 @@
 // near-plane clipping before any division, projection, snapping to 1/256 pixel, guard band,
 // culling, zero-area rejection, orientation (A < 0), the top-left flags, and the barycentric
 // planes. Coverage is decided later from the snapped integers alone, so it is exact.
+// In parallel: per draw, the vertices are projected and snapped once each; then fixed chunks
+// of triangles count what they emit, the counts place every chunk in the output, and each
+// chunk writes its sub-triangles there in order (ascending primitive id, for any thread
+// count). Nothing is allocated per triangle; the output vectors keep their capacity.
 #include "frame.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
 
@@ -57,62 +64,95 @@ std::int64_t last_pixel(std::int64_t hi) {
   return t >= 0 ? t / 256 : -((-t + 255) / 256);
 }
 
+// What one chunk of triangles produced: counted in the first pass, written in the second.
+struct ChunkOutput {
+  std::uint32_t first = 0, count = 0;  // triangles in the draw's range [first, last)
+  std::size_t triangles = 0;           // sub-triangles emitted
+  std::size_t triangle_offset = 0, attribute_offset = 0;
+  Counters counters;
+};
+
 class TriangleBuilder {
  public:
-  explicit TriangleBuilder(Frame& f) : f_(f) {}
+  TriangleBuilder(const Frame& f, std::uint32_t draw_index, const ProjectedVertex* projected)
+      : f_(f), draw_index_(draw_index), draw_(f.draws[draw_index]), projected_(projected) {}
 
-  void add(std::uint32_t draw_index, std::uint32_t t) {
-    const Draw& draw = f_.draws[draw_index];
-    const auto& tri = draw.object->mesh.triangles[t];
-    ++f_.counters.triangles;
+  // Sets up triangle t. Counting pass (out == nullptr): returns the number of sub-triangles
+  // it emits and adds to `counters`. Writing pass: the same sub-triangles written to out[0..)
+  // and their attributes from *attr on (advanced).
+  int add(std::uint32_t t, Counters& counters, Triangle* out, float*& attr) const {
+    const auto& tri = draw_.object->mesh.triangles[t];
+    ++counters.triangles;
+    const ProjectedVertex* pv[3] = {&projected_[tri[0]], &projected_[tri[1]], &projected_[tri[2]]};
+    if (!(pv[0]->behind || pv[1]->behind || pv[2]->behind)) {
+      ClipVertex in[3];
+      std::int64_t X[3], Y[3];
+      for (int c = 0; c < 3; ++c) {
+        if (pv[c]->outside) {  // as in project(): the first vertex outside drops the triangle
+          ++counters.dropped;
+          return 0;
+        }
+        in[c] = {pv[c]->x, pv[c]->y, pv[c]->w, {0, 0, 0}};
+        in[c].beta[c] = 1;
+        X[c] = pv[c]->X;
+        Y[c] = pv[c]->Y;
+      }
+      return add_sub_triangle(t, in, X, Y, counters, out, attr);
+    }
     ClipVertex in[3];
-    bool needs_clip = false;
     for (int c = 0; c < 3; ++c) {
-      const Vec3 rel = draw.positions[tri[c]] - f_.eye;
-      in[c] = {rel.dot(f_.right), rel.dot(f_.up), rel.dot(f_.forward), {0, 0, 0}};
+      in[c] = {pv[c]->x, pv[c]->y, pv[c]->w, {0, 0, 0}};
       in[c].beta[c] = 1;
-      needs_clip = needs_clip || in[c].w < f_.clip_near;
     }
+    ++counters.clipped;
     ClipVertex poly[4];
-    int n = 3;
-    if (needs_clip) {
-      ++f_.counters.clipped;
-      n = clip_near(in, f_.clip_near, poly);
-    } else {
-      std::copy(in, in + 3, poly);
-    }
+    const int n = clip_near(in, f_.clip_near, poly);
     // Fan from the first vertex: (v0, v1, v2), (v0, v2, v3).
+    int emitted = 0;
     for (int k = 1; k + 1 < n; ++k) {
       const ClipVertex sub[3] = {poly[0], poly[k], poly[k + 1]};
-      add_sub_triangle(draw_index, t, sub);
+      std::int64_t X[3], Y[3];
+      if (!project(sub, X, Y)) {
+        ++counters.dropped;
+        continue;
+      }
+      emitted += add_sub_triangle(t, sub, X, Y, counters, out == nullptr ? nullptr : out + emitted,
+                                  attr);
     }
+    return emitted;
+  }
+
+  // Snapped screen position of a view-space point in front of the near plane:
+  // sx = (1 + xv/(w·t·a))·W/2, sy = (1 − yv/(w·t))·H/2. False outside the guard band.
+  static bool project_one(const Frame& f, const ClipVertex& v, std::int64_t& X, std::int64_t& Y) {
+    const double ta = f.tan_half_fov * f.aspect;
+    const double sx = (1 + v.x / (v.w * ta)) * f.width / 2;
+    const double sy = (1 - v.y / (v.w * f.tan_half_fov)) * f.height / 2;
+    X = snap(sx);
+    Y = snap(sy);
+    return std::abs(X) < kGuardBand && std::abs(Y) < kGuardBand;  // NaN fails too
   }
 
  private:
-  void add_sub_triangle(std::uint32_t draw_index, std::uint32_t t, const ClipVertex v[3]) {
-    const Draw& draw = f_.draws[draw_index];
-    const double ta = f_.tan_half_fov * f_.aspect;
-    std::int64_t X[3], Y[3];
-    for (int i = 0; i < 3; ++i) {
-      // sx = (1 + xv/(w·t·a))·W/2, sy = (1 − yv/(w·t))·H/2
-      const double sx = (1 + v[i].x / (v[i].w * ta)) * f_.width / 2;
-      const double sy = (1 - v[i].y / (v[i].w * f_.tan_half_fov)) * f_.height / 2;
-      X[i] = snap(sx);
-      Y[i] = snap(sy);
-      if (!(std::abs(X[i]) < kGuardBand && std::abs(Y[i]) < kGuardBand)) {
-        ++f_.counters.dropped;  // also catches NaN: a snapped NaN fails the test
-        return;
-      }
-    }
+  bool project(const ClipVertex v[3], std::int64_t X[3], std::int64_t Y[3]) const {
+    for (int i = 0; i < 3; ++i)
+      if (!project_one(f_, v[i], X[i], Y[i])) return false;
+    return true;
+  }
+
+  int add_sub_triangle(std::uint32_t t, const ClipVertex v[3], const std::int64_t X[3],
+                       const std::int64_t Y[3], Counters& counters, Triangle* result,
+                       float*& attr) const {
+    const Draw& draw = draw_;
     const std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
     const model::Cull cull = draw.object->cull;
     if ((cull == model::Cull::back && area > 0) || (cull == model::Cull::front && area < 0)) {
-      ++f_.counters.culled;
-      return;
+      ++counters.culled;
+      return 0;
     }
     if (area == 0) {
-      ++f_.counters.zero_area;
-      return;
+      ++counters.zero_area;
+      return 0;
     }
     int order[3] = {0, 1, 2};
     if (area > 0) std::swap(order[1], order[2]);  // orient so that A < 0
@@ -128,9 +168,10 @@ class TriangleBuilder {
     out.y0 = static_cast<std::int32_t>(std::max<std::int64_t>(first_pixel(min_y), 0));
     out.x1 = static_cast<std::int32_t>(std::min<std::int64_t>(last_pixel(max_x), f_.width - 1));
     out.y1 = static_cast<std::int32_t>(std::min<std::int64_t>(last_pixel(max_y), f_.height - 1));
-    if (out.x0 > out.x1 || out.y0 > out.y1) return;  // no pixel centre inside the box
+    if (out.x0 > out.x1 || out.y0 > out.y1) return 0;  // no pixel centre inside the box
+    if (result == nullptr) return 1;  // counting pass
     out.id = draw.first_id + t;
-    out.draw = draw_index;
+    out.draw = draw_index_;
 
     // Edge e = (i → j), E_ij(P) = (Xj − Xi)(Py − Yi) − (Yj − Yi)(Px − Xi) with
     // P = (256x + 128, 256y + 128): E = −256·dY·x + 256·dX·y + dX(128 − Yi) − dY(128 − Xi).
@@ -156,30 +197,32 @@ class TriangleBuilder {
       out.q_sum.ay += out.q[i].ay;
       out.q_sum.c += out.q[i].c;
     }
-    out.attr = static_cast<std::uint32_t>(f_.attributes.size());
-    push_attributes(draw, t, ov);
-    f_.triangles.push_back(out);
+    out.attr = static_cast<std::uint32_t>(attr - f_.attributes.data());
+    attr = write_attributes(t, ov, attr);
+    *result = out;
+    return 1;
   }
 
   // Attributes of the sub-triangle's vertices, composed from the original vertices with
   // the clip barycentrics (in double; rounded once).
-  void push_attributes(const Draw& draw, std::uint32_t t, const ClipVertex* const ov[3]) {
-    auto& a = f_.attributes;
+  // Returns the end of what it wrote from `a` on.
+  float* write_attributes(std::uint32_t t, const ClipVertex* const ov[3], float* a) const {
+    const Draw& draw = draw_;
     const auto& tri = draw.object->mesh.triangles[t];
     auto vertex_index = [&](int c) { return draw.per_corner ? 3 * t + c : tri[c]; };
     switch (draw.shading) {
       case model::Shading::flat:
-        for (float c : draw.vertex_colors[t]) a.push_back(c);
-        return;
+        for (float c : draw.vertex_colors[t]) *a++ = c;
+        return a;
       case model::Shading::gouraud:
         for (int i = 0; i < 3; ++i)
           for (int ch = 0; ch < 3; ++ch) {
             double sum = 0;
             for (int c = 0; c < 3; ++c)
               sum += ov[i]->beta[c] * static_cast<double>(draw.vertex_colors[vertex_index(c)][ch]);
-            a.push_back(static_cast<float>(sum));
+            *a++ = static_cast<float>(sum);
           }
-        return;
+        return a;
       case model::Shading::phong: {
         // Positions as the anchor P0 and the edges P1 − P0, P2 − P0 (in double, rounded
         // once): the kernel then forms S − P = (S − P0) − (b1·e1 + b2·e2) from small numbers
@@ -193,45 +236,121 @@ class TriangleBuilder {
               sum[what][i] += ov[i]->beta[c] * (what == 0 ? wv.p : wv.n);
             }
           }
-        const std::size_t anchor = a.size();
+        const float* anchor = a;
         for (int i = 0; i < 3; ++i) {
           const Vec3 p = i == 0 ? sum[0][0] : Vec3(sum[0][i] - sum[0][0]);
-          for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(p[k]));
+          for (int k = 0; k < 3; ++k) *a++ = static_cast<float>(p[k]);
         }
         for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) a.push_back(static_cast<float>(sum[1][i][k]));
+          for (int k = 0; k < 3; ++k) *a++ = static_cast<float>(sum[1][i][k]);
         for (int k = 0; k < 3; ++k)  // the anchor's rounding error, P0 − fl(P0)
-          a.push_back(static_cast<float>(sum[0][0][k] - static_cast<double>(a[anchor + k])));
-        return;
+          *a++ = static_cast<float>(sum[0][0][k] - static_cast<double>(anchor[k]));
+        return a;
       }
     }
+    return a;
   }
 
-  Frame& f_;
+  const Frame& f_;
+  std::uint32_t draw_index_;
+  const Draw& draw_;
+  const ProjectedVertex* projected_;
 };
+
+int attributes_per_triangle(const Draw& d) {
+  return d.shading == model::Shading::phong     ? kPhongAttributes
+         : d.shading == model::Shading::gouraud ? kGouraudAttributes
+                                                : kFlatAttributes;
+}
+
+constexpr std::uint32_t kChunk = 8192;  // triangles per chunk (the output never depends on it)
+
+// View-space position of every mesh vertex (x = rel·right, y = rel·up, w = rel·forward,
+// rel = P − eye), snapped when in front of the near plane: each vertex once, in parallel.
+void project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draw.positions.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                        ProjectedVertex& p = out[v];
+                        const Vec3 rel = draw.positions[v] - f.eye;
+                        const ClipVertex view = {rel.dot(f.right), rel.dot(f.up),
+                                                 rel.dot(f.forward), {0, 0, 0}};
+                        p.x = view.x;
+                        p.y = view.y;
+                        p.w = view.w;
+                        p.behind = view.w < f.clip_near;
+                        std::int64_t X = 0, Y = 0;
+                        p.outside = !p.behind && !TriangleBuilder::project_one(f, view, X, Y);
+                        p.X = p.outside ? 0 : static_cast<std::int32_t>(X);
+                        p.Y = p.outside ? 0 : static_cast<std::int32_t>(Y);
+                      }
+                    });
+}
 
 }  // namespace
 
 void setup_triangles(Frame& frame) {
-  frame.triangles.clear();
-  frame.attributes.clear();
-  // Reserve for the unclipped case: growing these by doubling costs page faults and copies
-  // that dominate the set-up of a million-triangle frame.
+  const std::size_t draws = frame.draws.size();
+  // Every draw's vertices projected, one after the other.
+  std::vector<std::size_t> first_vertex(draws + 1, 0);
+  for (std::size_t d = 0; d < draws; ++d)
+    first_vertex[d + 1] = first_vertex[d] + frame.draws[d].positions.size();
+  frame.projected.resize(first_vertex[draws]);
+  for (std::size_t d = 0; d < draws; ++d)
+    project_vertices(frame, frame.draws[d], frame.projected.data() + first_vertex[d]);
+
+  // Chunks of each draw's triangles, in draw order.
+  struct Chunk {
+    std::uint32_t draw;
+    ChunkOutput out;
+  };
+  std::vector<Chunk> chunks;
+  for (std::uint32_t d = 0; d < draws; ++d) {
+    const auto count = static_cast<std::uint32_t>(frame.draws[d].object->mesh.triangles.size());
+    for (std::uint32_t first = 0; first < count; first += kChunk) {
+      Chunk c{d, {}};
+      c.out.first = first;
+      c.out.count = std::min(kChunk, count - first);
+      chunks.push_back(c);
+    }
+  }
+  auto builder = [&](std::uint32_t d) {
+    return TriangleBuilder(frame, d, frame.projected.data() + first_vertex[d]);
+  };
+  tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
+    Chunk& c = chunks[i];
+    const TriangleBuilder b = builder(c.draw);
+    float* no_attributes = nullptr;
+    for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t)
+      c.out.triangles += static_cast<std::size_t>(b.add(t, c.out.counters, nullptr, no_attributes));
+  });
   std::size_t triangles = 0, attributes = 0;
-  for (const Draw& d : frame.draws) {
-    const std::size_t n = d.object->mesh.triangles.size();
-    triangles += n;
-    attributes += n * (d.shading == model::Shading::phong     ? kPhongAttributes
-                       : d.shading == model::Shading::gouraud ? kGouraudAttributes
-                                                              : kFlatAttributes);
+  for (Chunk& c : chunks) {
+    c.out.triangle_offset = triangles;
+    c.out.attribute_offset = attributes;
+    triangles += c.out.triangles;
+    attributes += c.out.triangles *
+                  static_cast<std::size_t>(attributes_per_triangle(frame.draws[c.draw]));
+    Counters& sum = frame.counters;
+    sum.triangles += c.out.counters.triangles;
+    sum.zero_area += c.out.counters.zero_area;
+    sum.culled += c.out.counters.culled;
+    sum.clipped += c.out.counters.clipped;
+    sum.dropped += c.out.counters.dropped;
   }
-  frame.triangles.reserve(triangles);
-  frame.attributes.reserve(attributes);
-  TriangleBuilder builder(frame);
-  for (std::uint32_t d = 0; d < frame.draws.size(); ++d) {
-    const auto count = frame.draws[d].object->mesh.triangles.size();
-    for (std::uint32_t t = 0; t < count; ++t) builder.add(d, t);
-  }
+  // Resized, not cleared: a frame of the same size as the last constructs nothing, and every
+  // element is overwritten below.
+  frame.triangles.resize(triangles);
+  frame.attributes.resize(attributes);
+  tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
+    const Chunk& c = chunks[i];
+    const TriangleBuilder b = builder(c.draw);
+    Counters ignored;
+    Triangle* out = frame.triangles.data() + c.out.triangle_offset;
+    float* attr = frame.attributes.data() + c.out.attribute_offset;
+    for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t)
+      out += b.add(t, ignored, out, attr);
+  });
 }
 
 }  // namespace shadeproof::fast::detail
