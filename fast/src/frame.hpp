@@ -148,7 +148,8 @@ struct Frame {
   std::vector<std::uint32_t> bin_start;
   std::vector<std::uint32_t> bin_items;
   std::vector<std::uint32_t> bin_cursor;  // binning's scratch, per chunk and tile
-  std::vector<ProjectedVertex> projected;  // the set-up's scratch, per vertex of one draw
+  std::vector<ProjectedVertex> projected;  // the set-up's scratch, per vertex of every draw
+  std::vector<float> vertex_soa;           // per-vertex lighting's SoA scratch
   Counters counters;
 
   struct Bin {

@@ -12,34 +12,47 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 #include <memory>
 
 HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
 
 // Lights every flat face (at p0, face normal) and Gouraud vertex of the frame, SIMD over the
-// vertices, with the draw's own kernel.
+// vertices, with the draw's own kernel: in parallel over blocks of whole vectors (lanes are
+// independent, so the colours do not depend on the blocks), through the frame's SoA buffer.
 void LightVertices(detail::Frame& f) {
   const hn::ScalableTag<float> d;
   const std::size_t N = hn::Lanes(d);
+  constexpr std::size_t kBlock = 4096;  // vertices per task, a multiple of every lane count
   for (detail::Draw& draw : f.draws) {
     if (draw.shading == model::Shading::phong) continue;
     const std::size_t n = draw.vertices.size();
     const std::size_t padded = (n + N - 1) / N * N;
-    std::vector<float> soa(9 * padded, 0.0f);
-    for (std::size_t v = 0; v < n; ++v)
-      for (int k = 0; k < 3; ++k) {
-        soa[k * padded + v] = static_cast<float>(draw.vertices[v].p[k]);
-        soa[(3 + k) * padded + v] = static_cast<float>(draw.vertices[v].n[k]);
-      }
-    const float* in[9] = {};  // no offsets: the vertices are the points
-    float* out[3];
-    for (int k = 0; k < 6; ++k) in[k] = soa.data() + k * padded;
-    for (int k = 0; k < 3; ++k) out[k] = soa.data() + (6 + k) * padded;
-    SelectKernel(draw.key)(draw.params, padded, in, out);
+    std::vector<float>& soa = f.vertex_soa;
+    soa.resize(9 * padded);
     draw.vertex_colors.resize(n);
-    for (std::size_t v = 0; v < n; ++v)
-      draw.vertex_colors[v] = {out[0][v], out[1][v], out[2][v]};
+    const auto kernel = SelectKernel(draw.key);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (padded + kBlock - 1) / kBlock),
+                      [&](const tbb::blocked_range<std::size_t>& blocks) {
+      for (std::size_t block = blocks.begin(); block != blocks.end(); ++block) {
+        const std::size_t first = block * kBlock, last = std::min(padded, first + kBlock);
+        for (std::size_t v = first; v < last; ++v)
+          for (int k = 0; k < 3; ++k) {  // padding lanes: the last vertex again
+            const detail::WorldVertex& wv = draw.vertices[std::min(v, n - 1)];
+            soa[k * padded + v] = static_cast<float>(wv.p[k]);
+            soa[(3 + k) * padded + v] = static_cast<float>(wv.n[k]);
+          }
+        const float* in[9] = {};  // no offsets: the vertices are the points
+        float* out[3];
+        for (int k = 0; k < 6; ++k) in[k] = soa.data() + k * padded + first;
+        for (int k = 0; k < 3; ++k) out[k] = soa.data() + (6 + k) * padded + first;
+        kernel(draw.params, last - first, in, out);
+        for (std::size_t v = first; v < std::min(last, n); ++v)
+          draw.vertex_colors[v] = {out[0][v - first], out[1][v - first], out[2][v - first]};
+      }
+    });
   }
 }
 

@@ -21,6 +21,9 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 // E(x) = K − 256·dY·x with K = dX(Py − Yi) − dY(128 − Xi), and the test E ≤ t (t = 0 on a
 // top-left edge, −1 otherwise) bounds x from one side: x ≥ ⌈(K − t)/(256 dY)⌉ for dY > 0,
 // x ≤ ⌊(t − K)/(−256 dY)⌋ for dY < 0, all or nothing for dY = 0. Returns false when empty.
+// E is monotone along the row, so on a short range (tiny triangles, tile edges) stepping x
+// to the bound gives the same pixels without the 64-bit divisions.
+inline constexpr std::int64_t kScanWidth = 8;
 inline bool row_span(const Triangle& tri, int y, int x_min, int x_max, int& lo, int& hi) {
   std::int64_t l = x_min, h = x_max;
   const std::int64_t py = 256 * static_cast<std::int64_t>(y) + 128;
@@ -33,6 +36,12 @@ inline bool row_span(const Triangle& tri, int y, int x_min, int x_max, int& lo, 
     const std::int64_t K = dX * (py - tri.Y[i]) - dY * (128 - std::int64_t{tri.X[i]});
     if (dY == 0) {
       if (K > t) return false;
+    } else if (h - l < kScanWidth) {  // a few pixels: step to the bound, E(x) = K − 256·dY·x
+      if (dY > 0) {
+        while (l <= h && K - 256 * dY * l > t) ++l;
+      } else {
+        while (h >= l && K - 256 * dY * h > t) --h;
+      }
     } else if (dY > 0) {
       l = std::max(l, -floor_div(t - K, 256 * dY));  // ⌈(K − t)/(256 dY)⌉
     } else {
