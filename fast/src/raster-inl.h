@@ -97,11 +97,24 @@ inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
   for (int k = 0; k < 9; ++k) in[k] = s.queue_in[k];
   float* out[3] = {s.queue_out[0], s.queue_out[1], s.queue_out[2]};
   SelectKernel(draw.key)(draw.params, n, in, out);
-  for (std::size_t k = 0; k < s.queued; ++k) {
-    const auto pixel = static_cast<std::size_t>(s.queue_pixel[k]);
-    for (int c = 0; c < 3; ++c) s.rgb[c][pixel] = s.queue_out[c][k];
+  // Back to the tile's pixels: a run of consecutive pixels by one masked store per channel,
+  // other vectors lane by lane.
+  for (std::size_t j = 0; j < s.runs; ++j) {
+    const detail::QueuedRun& run = s.run[j];
+    if (run.pixel >= 0) {
+      const auto lanes = hn::FirstN(d, run.count);
+      for (int c = 0; c < 3; ++c)
+        hn::BlendedStore(hn::LoadU(d, s.queue_out[c] + run.first), lanes, d,
+                         s.rgb[c] + run.pixel);
+      continue;
+    }
+    for (std::size_t k = run.first; k < run.first + run.count; ++k) {
+      const auto pixel = static_cast<std::size_t>(s.queue_pixel[k]);
+      for (int c = 0; c < 3; ++c) s.rgb[c][pixel] = s.queue_out[c][k];
+    }
   }
   s.queued = 0;
+  s.runs = 0;
 }
 
 inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
@@ -155,18 +168,31 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
         case model::Shading::phong: {
           // The point as the anchor fl(P0) plus the offset (P0 − fl(P0)) + b1·e1 + b2·e2
           // (frame.hpp); the normal by lerp.
-          std::size_t count = 0;
+          // Queued by compressing in registers and storing whole vectors (the queue has a
+          // vector of padding), not compressed when every lane won; the anchor is the same
+          // in every lane.
+          const bool all = hn::AllTrue(d, m);
+          auto queue = [&](VF<D> v, float* to) {
+            hn::StoreU(all ? v : hn::Compress(v, m), d, to + s.queued);
+          };
           for (int k = 0; k < 3; ++k) {
             const VF<D> offset = hn::MulAdd(b[1], hn::Set(d, a[3 + k]),
                                             hn::MulAdd(b[2], hn::Set(d, a[6 + k]),
                                                        hn::Set(d, a[18 + k])));
-            hn::CompressStore(hn::Set(d, a[k]), m, d, s.queue_in[k] + s.queued);
-            hn::CompressStore(offset, m, d, s.queue_in[6 + k] + s.queued);
-            const VF<D> normal = one_normal ? hn::Set(d, a[9 + k]) : lerp(a + 9 + k, 3);
-            count = hn::CompressStore(normal, m, d, s.queue_in[3 + k] + s.queued);
+            hn::StoreU(hn::Set(d, a[k]), d, s.queue_in[k] + s.queued);
+            queue(offset, s.queue_in[6 + k]);
+            queue(one_normal ? hn::Set(d, a[9 + k]) : lerp(a + 9 + k, 3), s.queue_in[3 + k]);
           }
-          hn::CompressStore(hn::Add(iota_i, hn::Set(di, static_cast<std::int32_t>(pixel))),
-                            hn::RebindMask(di, m), di, s.queue_pixel + s.queued);
+          // Where every pixel of the span's vector won, the lanes are consecutive pixels
+          // from `pixel` on (a run); otherwise their pixels are queued too.
+          const std::size_t count = hn::CountTrue(d, m);
+          const bool run = count == hn::CountTrue(d, in_span);
+          s.run[s.runs++] = {static_cast<std::uint32_t>(s.queued), static_cast<std::uint32_t>(count),
+                             run ? static_cast<std::int32_t>(pixel) : -1};
+          if (!run) {
+            const auto pixels = hn::Add(iota_i, hn::Set(di, static_cast<std::int32_t>(pixel)));
+            hn::StoreU(hn::Compress(pixels, hn::RebindMask(di, m)), di, s.queue_pixel + s.queued);
+          }
           s.queued += count;
           if (s.queued + N > detail::kQueueSize) FlushQueue(draw, s);
           return;

@@ -16,6 +16,13 @@ inline constexpr std::size_t kTilePixels = kTileSize * kTileSize;
 inline constexpr std::size_t kPad = 64;         // ≥ the widest vector: loads past a row end
 inline constexpr std::size_t kQueueSize = 1024;  // points shaded per kernel call (at most)
 
+// Queued points of one vector of a span: queue positions [first, first + count) are the
+// pixels pixel, pixel + 1, … (a run), or, when pixel < 0, those listed in queue_pixel.
+struct QueuedRun {
+  std::uint32_t first, count;
+  std::int32_t pixel;
+};
+
 struct alignas(64) TileScratch {
   float depth[kTilePixels + kPad];
   std::uint32_t id[kTilePixels + kPad];  // primitive id + 1, 0 = none
@@ -24,6 +31,8 @@ struct alignas(64) TileScratch {
   float queue_out[3][kQueueSize + kPad];
   std::int32_t queue_pixel[kQueueSize + kPad];
   std::size_t queued = 0;
+  QueuedRun run[kQueueSize];  // at least one point each
+  std::size_t runs = 0;
 
   TileScratch() {
     for (auto& row : queue_in)
