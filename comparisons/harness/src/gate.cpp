@@ -102,6 +102,31 @@ Thresholds read_thresholds(const Reader& in, const json& pair, const std::string
   if (pair.contains("warn-ulp")) t.warn_ulp = count("warn-ulp");
   if (pair.contains("allow-failures")) t.allow_failures = count("allow-failures");
   if (pair.contains("allow-coverage")) t.allow_coverage = count("allow-coverage");
+  if (pair.contains("floor")) {
+    for (const char* key : {"fail", "failrelative", "failpercent", "hardfail", "fail-ulp", "warn",
+                            "warnrelative", "warnpercent", "hardwarn", "warn-ulp"}) {
+      if (pair.contains(key)) {
+        in.fail(at(key), std::string("'") + key +
+                             "' does not apply to a pair with 'floor': it is judged by "
+                             "max-ratio alone");
+      }
+    }
+    t.floor = in.string(pair["floor"], at("floor"));
+    if (!pair.contains("max-ratio")) {
+      in.fail(pointer, "missing required key 'max-ratio' (a pair with 'floor' is judged by it)");
+    }
+    t.max_ratio = number("max-ratio", kInf);
+    if (*t.max_ratio <= 0) in.fail(at("max-ratio"), "max-ratio must be positive");
+    if (pair.contains("floor-factor")) t.floor_factor = number("floor-factor", kInf);
+    if (pair.contains("floor-ulp")) t.floor_ulp = number("floor-ulp", kInf);
+    if (t.floor_factor == 0 && t.floor_ulp == 0) {
+      in.fail(at("floor-ulp"), "floor-factor and floor-ulp are both 0: every error would fail");
+    }
+    return t;
+  }
+  for (const char* key : {"floor-factor", "floor-ulp", "max-ratio"}) {
+    if (pair.contains(key)) in.fail(at(key), std::string("'") + key + "' needs 'floor'");
+  }
   if (t.hardfail && *t.hardfail < t.fail) {
     in.fail(at("hardfail"), "hardfail is below fail: every failing pixel would fail hard");
   }
@@ -115,7 +140,8 @@ PairGate read_pair(const Reader& in, const json& pair, const std::string& pointe
   in.expect_keys(pair, pointer,
                  {"a", "b", "why", "fail", "failrelative", "failpercent", "hardfail", "fail-ulp",
                   "warn", "warnrelative", "warnpercent", "hardwarn", "warn-ulp",
-                  "allow-failures", "allow-coverage"});
+                  "allow-failures", "allow-coverage", "floor", "floor-factor", "floor-ulp",
+                  "max-ratio"});
   PairGate gate;
   gate.pointer = pointer;
   if (!pair.contains("a")) in.fail(pointer, "missing required key 'a' (a configuration)");
@@ -131,6 +157,14 @@ PairGate read_pair(const Reader& in, const json& pair, const std::string& pointe
   }
   if (gate.a == gate.b) in.fail(pointer + "/b", "a pair compares two different configurations");
   gate.thresholds = read_thresholds(in, pair, pointer);
+  if (const std::string& floor = gate.thresholds.floor; !floor.empty()) {
+    if (!is_configuration_name(floor)) {
+      in.fail(pointer + "/floor", "unknown configuration '" + floor + "'");
+    }
+    if (floor == gate.a || floor == gate.b) {
+      in.fail(pointer + "/floor", "the floor must be a third configuration, not a or b");
+    }
+  }
   gate.why = in.why(pair, pointer);
   return gate;
 }

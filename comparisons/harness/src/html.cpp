@@ -161,8 +161,26 @@ void pair_block(std::ostringstream& out, const PairRecord& p) {
     out << "</tr><tr>";
     for (const char* k : keys) out << "<td>" << metric(p.metrics, k) << "</td>";
     out << "</tr></table>\n";
+    if (p.metrics.count("ratio_max")) {
+      out << "<table><tr>";
+      static const char* ratio_keys[] = {"ratio_max", "ratio_x", "ratio_y", "ratio_channel",
+                                         "ratio_a", "ratio_truth", "ratio_floor",
+                                         "ratio_over_pixels", "ratio_compared_pixels"};
+      for (const char* k : ratio_keys) out << "<th>" << k << "</th>";
+      out << "</tr><tr>";
+      for (const char* k : ratio_keys) out << "<td>" << metric(p.metrics, k) << "</td>";
+      out << "</tr></table>\n";
+    }
   }
   const Thresholds& t = p.thresholds;
+  if (!t.floor.empty()) {
+    out << "<p class=why>Thresholds: |a − b| / (" << format_short(t.floor_factor) << "·|"
+        << xml_escape(t.floor) << " − b| + " << format_short(t.floor_ulp)
+        << " ulp(b)) ≤ max-ratio " << format_short(t.max_ratio.value_or(0))
+        << ", allow-failures " << t.allow_failures << ", allow-coverage " << t.allow_coverage
+        << ". Why: " << xml_escape(p.why) << "</p>\n";
+    return;
+  }
   out << "<p class=why>Thresholds: fail " << format_short(t.fail) << ", failpercent "
       << format_short(t.failpercent);
   if (t.failrelative > 0) out << ", failrelative " << format_short(t.failrelative);

@@ -53,6 +53,36 @@ std::string pairs_table(const Summary& s) {
   return out.str() + "\n";
 }
 
+// Floor-ratio pairs: per kind of pair, the worst ratio over the scenes, where it is and how
+// many pixels passed max-ratio (summed), so the margin of the gate is visible.
+std::string ratio_table(const Summary& s) {
+  struct Worst { double ratio = -1; std::string scene; const PairRecord* pair = nullptr; double over = 0; };
+  std::map<std::string, Worst> worst;
+  for (const SceneRecord& scene : s.scenes) {
+    for (const PairRecord& p : scene.pairs) {
+      const auto it = p.metrics.find("ratio_max");
+      if (p.thresholds.floor.empty() || it == p.metrics.end()) continue;
+      Worst& w = worst[p.a + " vs " + p.b + " (floor " + p.thresholds.floor + ")"];
+      w.over += p.metrics.count("ratio_over_pixels") ? p.metrics.at("ratio_over_pixels") : 0;
+      if (!(it->second <= w.ratio)) w = {it->second, scene.name, &p, w.over};
+    }
+  }
+  if (worst.empty()) return {};
+  std::ostringstream out;
+  out << "| floor-ratio pair | worst ratio | max-ratio | scene | pixel | channel | pixels over, all scenes |\n"
+      << "|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, w] : worst) {
+    const Metrics& m = w.pair->metrics;
+    const int channel = static_cast<int>(m.count("ratio_channel") ? m.at("ratio_channel") : -1);
+    out << "| " << cell(name) << " | " << metric(m, "ratio_max") << " | "
+        << format_short(w.pair->thresholds.max_ratio.value_or(0)) << " | " << cell(w.scene)
+        << " | (" << metric(m, "ratio_x") << ", " << metric(m, "ratio_y") << ") | "
+        << (channel >= 0 && channel < 3 ? std::string(1, "RGB"[channel]) : std::string("–"))
+        << " | " << format_short(w.over) << " |\n";
+  }
+  return out.str() + "\n";
+}
+
 }  // namespace
 
 std::string markdown_report(const Summary& s) {
@@ -66,6 +96,7 @@ std::string markdown_report(const Summary& s) {
   if (!s.merged_from.empty()) out << " Merged from " << s.merged_from.size() << " shards.";
   out << " Truth: the reference at " << s.truth_bits << " bits.\n\n";
   out << pairs_table(s);
+  out << ratio_table(s);
 
   int listed = 0, unlisted = 0;
   std::ostringstream rows;

@@ -3,6 +3,7 @@
 // comparison library is the only implementation.
 #include "shadeproof/harness/pair_compare.hpp"
 
+#include "shadeproof/harness/floor_ratio.hpp"
 #include "shadeproof/harness/io_util.hpp"
 #include "shadeproof/model/png_io.hpp"
 
@@ -126,12 +127,65 @@ PairOutcome compare_pair(const model::Image& a, const model::Image& b,
   return out;
 }
 
+PairOutcome compare_floor_ratio_pair(const model::Image& truth, const model::Image& a,
+                                     const model::Image& floor, const Thresholds& thresholds,
+                                     const std::string& heatmap_png,
+                                     const std::string& mask_png) {
+  if (floor.width != truth.width || floor.height != truth.height) {
+    PairOutcome out;
+    out.verdict = Verdict::fail;
+    out.failures.push_back("the floor's size differs: " + std::to_string(floor.width) + "×" +
+                           std::to_string(floor.height) + " against " +
+                           std::to_string(truth.width) + "×" + std::to_string(truth.height));
+    return out;
+  }
+  // The library judges coverage only: no colour threshold can fail (NaN and lone infinities
+  // still do, and the ratio below counts them too).
+  Thresholds coverage_only;
+  coverage_only.fail = std::numeric_limits<double>::infinity();
+  coverage_only.allow_failures = thresholds.allow_failures;
+  coverage_only.allow_coverage = thresholds.allow_coverage;
+  PairOutcome out = compare_pair(truth, a, coverage_only, heatmap_png, mask_png);
+  if (a.width != truth.width || a.height != truth.height) return out;
+  const double max_ratio = thresholds.max_ratio.value_or(std::numeric_limits<double>::infinity());
+  const FloorRatio r =
+      floor_ratio(truth, a, floor, thresholds.floor_factor, thresholds.floor_ulp, max_ratio);
+  auto d = [](auto x) { return static_cast<double>(x); };
+  out.metrics["ratio_max"] = r.max;
+  out.metrics["ratio_x"] = r.x;
+  out.metrics["ratio_y"] = r.y;
+  out.metrics["ratio_channel"] = r.channel;
+  out.metrics["ratio_a"] = r.a;
+  out.metrics["ratio_truth"] = r.truth;
+  out.metrics["ratio_floor"] = r.floor;
+  out.metrics["ratio_over_pixels"] = d(r.over_pixels);
+  out.metrics["ratio_compared_pixels"] = d(r.compared_pixels);
+  if (r.over_pixels > thresholds.allow_failures) {
+    out.verdict = Verdict::fail;
+    out.failures.push_back(
+        std::to_string(r.over_pixels) + " pixels with |a − b| / (" +
+        format_short(thresholds.floor_factor) + "·|floor − b| + " +
+        format_short(thresholds.floor_ulp) + " ulp) > max-ratio " + format_short(max_ratio) +
+        " (allow-failures " + std::to_string(thresholds.allow_failures) + "); worst " +
+        format_short(r.max) + " at (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
+        ") " + std::string(1, "RGB"[r.channel]) + ": a " + format_short(r.a) + ", b " + format_short(r.truth) +
+        ", floor " + format_short(r.floor));
+  }
+  return out;
+}
+
 #else  // no comparison library in this build
 
 bool comparison_available() { return false; }
 
 PairOutcome compare_pair(const model::Image&, const model::Image&, const Thresholds&,
                          const std::string&, const std::string&) {
+  return {};
+}
+
+PairOutcome compare_floor_ratio_pair(const model::Image&, const model::Image&,
+                                     const model::Image&, const Thresholds&, const std::string&,
+                                     const std::string&) {
   return {};
 }
 

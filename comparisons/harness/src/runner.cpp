@@ -8,6 +8,7 @@
 #include "shadeproof/harness/pair_compare.hpp"
 #include "shadeproof/harness/progress.hpp"
 #include "shadeproof/harness/reports.hpp"
+#include "shadeproof/harness/reuse.hpp"
 #include "shadeproof/harness/suite.hpp"
 #include "shadeproof/model/errors.hpp"
 #include "shadeproof/model/png_io.hpp"
@@ -47,7 +48,9 @@ struct Rendered {
 
 // The pair's verdict before any pixel is looked at: skipped or failed because of a render.
 bool settle_without_images(PairRecord& pair, const std::map<std::string, Rendered>& rendered) {
-  for (const std::string& name : {pair.b, pair.a}) {
+  std::vector<std::string> names{pair.b, pair.a};
+  if (!pair.thresholds.floor.empty()) names.insert(names.begin() + 1, pair.thresholds.floor);
+  for (const std::string& name : names) {
     const auto it = rendered.find(name);
     if (it == rendered.end()) {
       pair.verdict = Verdict::skipped;
@@ -77,8 +80,9 @@ bool settle_without_images(PairRecord& pair, const std::map<std::string, Rendere
 // Whether any gated pair of the scene names the configuration.
 bool gated(const Gate& gate, const std::string& scene, const std::string& name) {
   const auto& pairs = gate.pairs_for(scene);
-  return std::any_of(pairs.begin(), pairs.end(),
-                     [&](const PairGate& p) { return p.a == name || p.b == name; });
+  return std::any_of(pairs.begin(), pairs.end(), [&](const PairGate& p) {
+    return p.a == name || p.b == name || p.thresholds.floor == name;
+  });
 }
 
 const RenderRecord* record_of(const std::vector<RenderRecord>& renders, const std::string& name) {
@@ -152,15 +156,35 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
                settle_raycast(record, entry, loaded, gate, scene.renders, images)) {
       // skipped, or the truth's image
     } else {
-      RenderRequest request;
-      request.scene = &loaded;
-      request.scene_path = entry.path;
-      request.output_path = out_path(c.name + ".exr");
-      request.repeat = options.repeat;
-      request.threads = options.threads;
-      request.time_limit_seconds = options.command_time_limit;
-      request.povray_executable = options.povray_executable;
-      RenderOutcome outcome = render_configuration(c, request);
+      const std::string key = options.keep_images || !options.reuse_dir.empty()
+                                  ? render_key(entry.path, c)
+                                  : std::string();
+      std::string not_reused;
+      std::optional<Reused> reused;
+      if (!options.reuse_dir.empty()) {
+        reused = find_reusable(options.reuse_dir, entry.name, c, key, &not_reused);
+      }
+      RenderOutcome outcome;
+      if (reused) {
+        outcome.status = RenderStatus::rendered;
+        outcome.reason = "reused from " + options.reuse_dir;
+        outcome.timing = reused->timing;
+        outcome.image = std::move(reused->image);
+      } else {
+        RenderRequest request;
+        request.scene = &loaded;
+        request.scene_path = entry.path;
+        request.output_path = out_path(c.name + ".exr");
+        request.repeat = options.repeat;
+        request.threads = options.threads;
+        request.time_limit_seconds = options.command_time_limit;
+        request.povray_executable = options.povray_executable;
+        outcome = render_configuration(c, request);
+        if (!options.reuse_dir.empty() && c.backend == BackendKind::reference &&
+            outcome.reason.empty()) {
+          outcome.reason = "not reused: " + not_reused;
+        }
+      }
       record.status = outcome.status;
       record.reason = outcome.reason;
       record.timing = outcome.timing;
@@ -171,6 +195,7 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
           record.image = folder + "/" + c.name + ".exr";
           outcome.image.metadata["shadeproof:scene"] = entry.path;
           outcome.image.metadata["shadeproof:configuration"] = c.name;
+          stamp_for_reuse(outcome.image, key, outcome.timing);
           model::write_exr(out_path(c.name + ".exr"), outcome.image);
         } else if (c.backend == BackendKind::command) {
           fs::remove(out_path(c.name + ".exr"));
@@ -205,13 +230,22 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
     pair.a = canonical_name(gated.a, options.truth_bits);
     pair.b = canonical_name(gated.b, options.truth_bits);
     pair.thresholds = gated.thresholds;
+    if (!pair.thresholds.floor.empty()) {
+      pair.thresholds.floor = canonical_name(pair.thresholds.floor, options.truth_bits);
+    }
     pair.why = gated.why;
     if (pair.a == pair.b) {
       pair.reason = "both name the same configuration at truth precision " +
                     std::to_string(options.truth_bits);
     } else if (!settle_without_images(pair, rendered)) {
       const std::string stem = pair.a + "--" + pair.b;
-      PairOutcome outcome = compare_pair(*rendered.at(pair.b).image, *rendered.at(pair.a).image,
+      const model::Image& b = *rendered.at(pair.b).image;
+      const model::Image& a = *rendered.at(pair.a).image;
+      PairOutcome outcome =
+          pair.thresholds.floor.empty()
+              ? compare_pair(b, a, pair.thresholds, out_path(stem + ".heat.png"),
+                             out_path(stem + ".mask.png"))
+              : compare_floor_ratio_pair(b, a, *rendered.at(pair.thresholds.floor).image,
                                          pair.thresholds, out_path(stem + ".heat.png"),
                                          out_path(stem + ".mask.png"));
       pair.verdict = outcome.verdict;
@@ -244,6 +278,9 @@ int run_suite(const RunOptions& options) {
   Shard shard;
   if (!options.shard.empty()) shard = parse_shard(options.shard);
   if (options.repeat < 1) throw model::InputError("--repeat", std::to_string(options.repeat), "must be ≥ 1");
+  if (!options.reuse_dir.empty() && !fs::is_directory(options.reuse_dir)) {
+    throw model::InputError("--reuse", options.reuse_dir, "no such directory (an earlier run's --out)");
+  }
   const std::vector<SuiteScene> scenes = shard_scenes(suite.scenes, shard);
   // Every scene of the shard is loaded and validated before anything is rendered.
   std::vector<model::Scene> loaded;

@@ -47,7 +47,11 @@ json thresholds_json(const Thresholds& t) {
               {"hardwarn", optional_number(t.hardwarn)},
               {"warn-ulp", optional_count(t.warn_ulp)},
               {"allow-failures", t.allow_failures},
-              {"allow-coverage", t.allow_coverage}};
+              {"allow-coverage", t.allow_coverage},
+              {"floor", t.floor.empty() ? json(nullptr) : json(t.floor)},
+              {"floor-factor", number(t.floor_factor)},
+              {"floor-ulp", number(t.floor_ulp)},
+              {"max-ratio", optional_number(t.max_ratio)}};
 }
 
 json render_json(const RenderRecord& r) {
@@ -161,6 +165,11 @@ Thresholds read_thresholds(const In& in, const json& v, const std::string& w) {
   t.warn_ulp = count("warn-ulp");
   t.allow_failures = count("allow-failures").value_or(0);
   t.allow_coverage = count("allow-coverage").value_or(0);
+  // The floor-ratio keys came later: a summary without them has no ratio pair.
+  if (v.contains("floor") && !v["floor"].is_null()) t.floor = in.str(v["floor"], w + "/floor");
+  if (v.contains("floor-factor")) t.floor_factor = num("floor-factor");
+  if (v.contains("floor-ulp")) t.floor_ulp = num("floor-ulp");
+  if (v.contains("max-ratio")) t.max_ratio = opt("max-ratio");
   return t;
 }
 

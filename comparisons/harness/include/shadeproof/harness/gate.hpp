@@ -28,6 +28,15 @@ struct Thresholds {
   std::optional<std::uint64_t> warn_ulp;
   std::uint64_t allow_failures = 0;         // failing pixels allowed before the pair fails
   std::uint64_t allow_coverage = 0;         // pixels allowed to differ in coverage or id
+  // A floor-ratio pair (floor non-empty) is judged by the ratio alone, per pixel and channel
+  //   r = |a − b| / (floor_factor·|floor − b| + floor_ulp·ulp₃₂(b)),
+  // b the truth, `floor` a configuration whose error measures what a's inputs alone cost; a
+  // pixel fails when some channel has r > max_ratio (floor_ratio.hpp). The colour
+  // thresholds above do not apply to it; allow-failures and allow-coverage do.
+  std::string floor;                        // configuration name; empty: not a ratio pair
+  double floor_factor = 2.0;                // k
+  double floor_ulp = 4.0;                   // u, in float32 ulps of the truth value
+  std::optional<double> max_ratio;          // R (required with floor)
 };
 
 // One comparison: configuration `a` against configuration `b` (the truth unless stated).

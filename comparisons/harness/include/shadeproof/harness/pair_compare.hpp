@@ -28,6 +28,17 @@ PairOutcome compare_pair(const model::Image& a, const model::Image& b,
                          const Thresholds& thresholds, const std::string& heatmap_png = {},
                          const std::string& mask_png = {});
 
+// A floor-ratio pair (thresholds.floor set): coverage, heatmap, mask and the library's
+// figures as compare_pair gives them (colour thresholds off), then the floor ratio
+// (floor_ratio.hpp) as metrics "ratio_max", "ratio_x", "ratio_y", "ratio_channel",
+// "ratio_a", "ratio_truth", "ratio_floor", "ratio_over_pixels", "ratio_compared_pixels".
+// The pair fails when more than allow-failures pixels exceed max-ratio, with a reason that
+// gives the worst ratio, its pixel and channel and the count.
+PairOutcome compare_floor_ratio_pair(const model::Image& truth, const model::Image& a,
+                                     const model::Image& floor, const Thresholds& thresholds,
+                                     const std::string& heatmap_png = {},
+                                     const std::string& mask_png = {});
+
 // The heatmap legend: a horizontal bar of the colour ramp (model::heat_colour) from t = 0 at
 // the left to t = 1 at the right, width × height pixels. Each pair's heatmap spans its own
 // six decades below its max error (shadeproof::compare::heatmap_scale); the report prints

@@ -22,6 +22,9 @@ struct RunOptions {
   double command_time_limit = 600.0;     // cmd and povray backends: seconds per render
   std::string povray_executable = "povray";  // --povray: looked up on PATH unless it has a '/' 
   bool keep_images = false;              // keep every EXR in out_dir/scenes/<scene>/
+  // --reuse: take reference renders from this earlier run's kept EXRs when they are of the
+  // same scene file content and configuration (reuse.hpp), instead of rendering them.
+  std::string reuse_dir;
   bool plot = true;                      // run reports/tools/plot_error_time.py
   bool progress = true;                  // progress lines on stderr
 };
