@@ -15,6 +15,21 @@ target_link_libraries(shadeproof_fast
   PUBLIC shadeproof::model
   PRIVATE hwy::hwy hwy::hwy_contrib TBB::tbb shadeproof::warnings shadeproof::opt_fast)
 
+# Fault injection (src/faults.hpp): a second copy of the library, the same sources with every
+# fault point compiled in (SHADEPROOF_FAULT selects one at run time), for `shadeproof-faulty`
+# and the test that the gate catches each fault. shadeproof_fast itself never contains fault
+# code. OFF skips both (saves compiling the library twice).
+option(SHADEPROOF_FAULT_INJECTION "Build shadeproof_fast_faulty and shadeproof-faulty" ON)
+if(SHADEPROOF_FAULT_INJECTION)
+  get_target_property(shadeproof_fast_sources shadeproof_fast SOURCES)
+  add_library(shadeproof_fast_faulty STATIC ${shadeproof_fast_sources})
+  target_include_directories(shadeproof_fast_faulty PUBLIC include PRIVATE src)
+  target_link_libraries(shadeproof_fast_faulty
+    PUBLIC shadeproof::model
+    PRIVATE hwy::hwy hwy::hwy_contrib TBB::tbb shadeproof::warnings shadeproof::opt_fast)
+  target_compile_definitions(shadeproof_fast_faulty PRIVATE SHADEPROOF_FAULT_INJECTION=1)
+endif()
+
 if(SHADEPROOF_BUILD_BENCHMARKS)
   add_executable(fast_bench bench/fast_bench.cc bench/scenes.cpp)
   target_include_directories(fast_bench PRIVATE src bench)

@@ -1,29 +1,62 @@
 # comparisons/harness: the suite runner behind `shadeproof run` and `shadeproof report`:
 # gate files, suite discovery and sharding, the backends, the reports and their merge.
+# The sources are compiled once (an object library) and archived twice when fault injection
+# is on: shadeproof_harness with the fast path, shadeproof_harness_faulty with its faulty copy
+# (fast/CMakeLists.txt), for `shadeproof-faulty`.
 file(GLOB shadeproof_harness_sources CONFIGURE_DEPENDS src/*.cpp)
-add_library(shadeproof_harness STATIC ${shadeproof_harness_sources})
-add_library(shadeproof::harness ALIAS shadeproof_harness)
-target_include_directories(shadeproof_harness PUBLIC include)
-target_link_libraries(shadeproof_harness
+add_library(shadeproof_harness_objects OBJECT ${shadeproof_harness_sources})
+target_include_directories(shadeproof_harness_objects PUBLIC include)
+target_link_libraries(shadeproof_harness_objects
   PUBLIC shadeproof::model
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG shadeproof::warnings shadeproof::opt_reference)
 # The plot step runs Debian's python3 on the scripts in reports/tools/ (found beside the
 # sources; SHADEPROOF_TOOLS_DIR and SHADEPROOF_PYTHON override both at run time).
-target_compile_definitions(shadeproof_harness PRIVATE
+target_compile_definitions(shadeproof_harness_objects PRIVATE
   SHADEPROOF_PYTHON3="${Python3_EXECUTABLE}"
   SHADEPROOF_TOOLS_DIR="${PROJECT_SOURCE_DIR}/reports/tools")
 # The backends and the comparison library, each only when its target exists, so the build
-# never breaks while one of them is not there yet.
+# never breaks while one of them is not there yet. The fast path is compiled against its
+# header only; which copy is linked is the archive's choice below.
 foreach(lib reference fast compare)
   if(TARGET shadeproof::${lib})
-    target_link_libraries(shadeproof_harness PRIVATE shadeproof::${lib})
+    if(lib STREQUAL "fast")
+      target_include_directories(shadeproof_harness_objects PRIVATE
+        $<TARGET_PROPERTY:shadeproof_fast,INTERFACE_INCLUDE_DIRECTORIES>)
+    else()
+      target_link_libraries(shadeproof_harness_objects PUBLIC shadeproof::${lib})
+    endif()
     string(TOUPPER ${lib} LIB)
-    target_compile_definitions(shadeproof_harness PRIVATE SHADEPROOF_HARNESS_HAVE_${LIB}=1)
+    target_compile_definitions(shadeproof_harness_objects PRIVATE SHADEPROOF_HARNESS_HAVE_${LIB}=1)
   endif()
 endforeach()
 # The povray library is added after this folder (comparisons/CMakeLists.txt), so its target
 # does not exist yet: linked by name, resolved when the build is generated.
 if(EXISTS "${PROJECT_SOURCE_DIR}/comparisons/povray/CMakeLists.txt")
-  target_link_libraries(shadeproof_harness PRIVATE shadeproof::povray)
-  target_compile_definitions(shadeproof_harness PRIVATE SHADEPROOF_HARNESS_HAVE_POVRAY=1)
+  target_link_libraries(shadeproof_harness_objects PUBLIC shadeproof::povray)
+  target_compile_definitions(shadeproof_harness_objects PRIVATE SHADEPROOF_HARNESS_HAVE_POVRAY=1)
+endif()
+
+add_library(shadeproof_harness STATIC)  # its objects: linking the object library adds them
+add_library(shadeproof::harness ALIAS shadeproof_harness)
+target_link_libraries(shadeproof_harness PUBLIC shadeproof_harness_objects)
+if(TARGET shadeproof::fast)
+  target_link_libraries(shadeproof_harness PRIVATE shadeproof::fast)
+endif()
+if(TARGET shadeproof_fast_faulty)
+  add_library(shadeproof_harness_faulty STATIC)
+  target_link_libraries(shadeproof_harness_faulty
+    PUBLIC shadeproof_harness_objects PRIVATE shadeproof_fast_faulty)
+endif()
+
+# `shadeproof-faulty` (comparisons/cli/CMakeLists.txt) links every library of the command line,
+# some defined after this folder, and its test (tests/faults) must be registered where
+# testing is enabled: both files are included at the end of the top-level directory. Each
+# guards against a second inclusion, so a parent folder may add them directly instead.
+if(TARGET shadeproof_harness_faulty)
+  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL
+    include "${PROJECT_SOURCE_DIR}/comparisons/cli/CMakeLists.txt")
+  if(SHADEPROOF_BUILD_TESTS)
+    cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL
+      include "${PROJECT_SOURCE_DIR}/tests/faults/CMakeLists.txt")
+  endif()
 endif()
