@@ -138,21 +138,21 @@ void register_all() {
   for (Mode mode : {Mode::accurate, Mode::fast}) {
     const std::string m = mode == Mode::accurate ? "accurate" : "fast";
     benchmark::RegisterBenchmark(("BM_Frame/sphere_1_light/" + m).c_str(), BM_Frame, one, mode, false)
-        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+        ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_Frame/sphere_8_lights/" + m).c_str(), BM_Frame, eight, mode, false)
-        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+        ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_Frame/tiny_triangles/" + m).c_str(), BM_Frame, tiny, mode, false)
-        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+        ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
   }
   // Specialised against the generic all-features kernel.
   for (bool generic : {false, true}) {
     const std::string g = generic ? "generic" : "specialised";
     benchmark::RegisterBenchmark(("BM_Kernels/diffuse_sphere/" + g).c_str(), BM_Frame, diffuse,
                                  Mode::accurate, generic)
-        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+        ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_Kernels/sphere_8_lights/" + g).c_str(), BM_Frame, eight,
                                  Mode::accurate, generic)
-        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+        ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
   }
   benchmark::RegisterBenchmark("BM_Setup/sphere", BM_Setup, one)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_Setup/tiny_triangles", BM_Setup, tiny)->Unit(benchmark::kMillisecond);
@@ -177,7 +177,7 @@ void register_all() {
     }
   for (const auto& s : standard)
     benchmark::RegisterBenchmark(("BM_Standard/" + s.name).c_str(), BM_Frame, s, Mode::accurate, false)
-        ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
+        ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 #endif
 }
 

@@ -98,15 +98,15 @@ struct Plane {
   double ax = 0, ay = 0, c = 0;
 };
 struct Triangle {
+  Plane q[3];                    // b_i/w_i (perspective weights before normalisation)
   std::int32_t X[3], Y[3];       // snapped, 1/256 pixel
   std::int32_t x0, y0, x1, y1;   // covered pixel bounding box, inclusive, inside the image
   std::uint32_t id;              // primitive id
   std::uint32_t draw;            // index into Frame::draws
-  std::uint8_t top_left;         // bit e: edge e (0→1, 1→2, 2→0) is top-left
-  Plane q[3];                    // b_i/w_i (perspective weights before normalisation)
-  Plane b[3];                    // b_i (screen barycentrics)
-  Plane q_sum;                   // Σ b_i/w_i = 1/w (depth)
   std::uint32_t attr;            // offset into Frame::attributes
+  std::uint8_t top_left;         // bit e: edge e (0→1, 1→2, 2→0) is top-left
+  // The screen barycentrics b_i and the depth plane Σ b_i/w_i are formed from these when
+  // used (span.hpp), so that a set-up triangle is two cache lines.
 };
 
 // Attributes per sub-triangle vertex, in Frame::attributes at Triangle::attr:

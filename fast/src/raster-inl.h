@@ -76,9 +76,10 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
   for (const std::uint32_t index : bin) {
     const Triangle& tri = f.triangles[index];
     const auto id = hn::Set(du, tri.id + 1);
+    const Plane q_sum = detail::depth_plane(tri);
     ForEachSpanVector(d, tri, r, [&](int y, int x, int lo, auto in_span) {
       // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
-      const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, lo, iota));
+      const auto w = hn::Div(one, PlaneAt(d, q_sum, x, y, lo, iota));
       float* z = s.depth + r.local(x, y);
       const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
                              hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
@@ -140,6 +141,11 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
     const bool one_normal = draw.shading == model::Shading::phong &&
                             std::equal(a + 9, a + 12, a + 12) && std::equal(a + 9, a + 12, a + 15);
     const auto id = hn::Set(du, tri.id + 1);
+    const Plane q_sum = detail::depth_plane(tri);
+    const bool affine = draw.screen_interpolation || SHADEPROOF_FAULT(kAffineInterpolation);
+    Plane screen[3];
+    if (affine)
+      for (int i = 0; i < 3; ++i) screen[i] = detail::screen_barycentric(tri, i);
     ForEachSpanVector(d, tri, r, [&](int y, int x, int lo, auto in_span) {
       const std::size_t pixel = r.local(x, y);
       const auto m = hn::And(in_span,
@@ -147,10 +153,10 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
       if (hn::AllFalse(d, m)) return;
       // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
       VF<D> b[3];
-      if (draw.screen_interpolation || SHADEPROOF_FAULT(kAffineInterpolation)) {
-        for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, tri.b[i], x, y, lo, iota);
+      if (affine) {
+        for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, screen[i], x, y, lo, iota);
       } else {
-        const auto w = hn::Div(one, PlaneAt(d, tri.q_sum, x, y, lo, iota));
+        const auto w = hn::Div(one, PlaneAt(d, q_sum, x, y, lo, iota));
         for (int i = 0; i < 3; ++i) b[i] = hn::Mul(PlaneAt(d, tri.q[i], x, y, lo, iota), w);
       }
       auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i

@@ -10,6 +10,38 @@
 
 namespace shadeproof::fast::detail {
 
+// Edge e = (i → j) as a plane over pixel indices: E_ij(P) = (Xj − Xi)(Py − Yi) − (Yj − Yi)(Px − Xi)
+// with P = (256x + 128, 256y + 128), i.e. E = −256·dY·x + 256·dX·y + dX(128 − Yi) − dY(128 − Xi).
+// Integers below 2^53, so every coefficient is exact.
+inline Plane edge_plane(const Triangle& t, int e) {
+  const int i = e, j = e == 2 ? 0 : e + 1;
+  const std::int64_t dX = std::int64_t{t.X[j]} - t.X[i], dY = std::int64_t{t.Y[j]} - t.Y[i];
+  return {static_cast<double>(-256 * dY), static_cast<double>(256 * dX),
+          static_cast<double>(dX * (128 - std::int64_t{t.Y[i]}) - dY * (128 - std::int64_t{t.X[i]}))};
+}
+
+// The screen barycentric b_i = E_jk/A (j, k the other two vertices in order), A the doubled
+// area of the oriented triangle (A < 0, exact): one division per coefficient, correctly
+// rounded.
+inline Plane screen_barycentric(const Triangle& t, int i) {
+  const std::int64_t area = (std::int64_t{t.X[1]} - t.X[0]) * (std::int64_t{t.Y[2]} - t.Y[0]) -
+                            (std::int64_t{t.X[2]} - t.X[0]) * (std::int64_t{t.Y[1]} - t.Y[0]);
+  const double a = static_cast<double>(area);
+  const Plane e = edge_plane(t, i == 2 ? 0 : i + 1);
+  return {e.ax / a, e.ay / a, e.c / a};
+}
+
+// The depth plane Σ b_i/w_i = 1/w, summed in the order i = 0, 1, 2.
+inline Plane depth_plane(const Triangle& t) {
+  Plane sum;
+  for (const Plane& q : t.q) {
+    sum.ax += q.ax;
+    sum.ay += q.ay;
+    sum.c += q.c;
+  }
+  return sum;
+}
+
 // ⌊a/b⌋ for b > 0.
 inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   const std::int64_t q = a / b;

@@ -7,6 +7,7 @@
 // chunk writes its sub-triangles there in order (ascending primitive id, for any thread
 // count). Nothing is allocated per triangle; the output vectors keep their capacity.
 #include "frame.hpp"
+#include "span.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -173,29 +174,18 @@ class TriangleBuilder {
     out.id = draw.first_id + t;
     out.draw = draw_index_;
 
-    // Edge e = (i → j), E_ij(P) = (Xj − Xi)(Py − Yi) − (Yj − Yi)(Px − Xi) with
-    // P = (256x + 128, 256y + 128): E = −256·dY·x + 256·dX·y + dX(128 − Yi) − dY(128 − Xi).
-    // Top-left: (dY == 0 and dX < 0) or dY > 0.
-    Plane edge[3];
+    // Top-left: (dY == 0 and dX < 0) or dY > 0 for edge e = (i → j).
     for (int e = 0; e < 3; ++e) {
       const int i = e, j = (e + 1) % 3;
       const std::int64_t dX = out.X[j] - out.X[i], dY = out.Y[j] - out.Y[i];
       if ((dY == 0 && dX < 0) || dY > 0) out.top_left |= static_cast<std::uint8_t>(1 << e);
-      edge[e].ax = static_cast<double>(-256 * dY);
-      edge[e].ay = static_cast<double>(256 * dX);
-      edge[e].c = static_cast<double>(dX * (128 - out.Y[i]) - dY * (128 - out.X[i]));
     }
-    // b0 = E_12/A, b1 = E_20/A, b2 = E_01/A; q_i = b_i/w_i.
-    const double a = static_cast<double>(-std::abs(area));
+    // b_i = E_jk/A (span.hpp); q_i = b_i/w_i.
     const ClipVertex* ov[3] = {&v[order[0]], &v[order[1]], &v[order[2]]};
     for (int i = 0; i < 3; ++i) {
-      const Plane& e = edge[(i + 1) % 3];
-      out.b[i] = {e.ax / a, e.ay / a, e.c / a};
+      const Plane b = screen_barycentric(out, i);
       const double w = ov[i]->w;
-      out.q[i] = {out.b[i].ax / w, out.b[i].ay / w, out.b[i].c / w};
-      out.q_sum.ax += out.q[i].ax;
-      out.q_sum.ay += out.q[i].ay;
-      out.q_sum.c += out.q[i].c;
+      out.q[i] = {b.ax / w, b.ay / w, b.c / w};
     }
     out.attr = static_cast<std::uint32_t>(attr - f_.attributes.data());
     attr = write_attributes(t, ov, attr);
