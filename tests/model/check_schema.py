@@ -24,7 +24,9 @@ REJECTED_BY_SCHEMA = [
     "empty_objects", "object_without_material", "shading_unknown", "stacks_one",
     "scale_zero", "rotate_axis_zero", "matrix_not_affine", "matrix_and_scale",
     "sphere_transform", "sphere_flat", "analytic_obj", "file_normals_cube",
-    "checker_cells_negative", "environment_none_extra",
+    "checker_cells_negative", "environment_none_extra", "texture_unknown_type",
+    "texture_one_color", "texture_color_negative", "texture_size_zero",
+    "texture_without_colors", "unknown_key_texture",
 ]
 # Defects only the loader can see: they relate two values, need the OBJ file, or are below
 # the level of JSON values (syntax, duplicate keys, a number that overflows a double).

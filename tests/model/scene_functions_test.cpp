@@ -111,7 +111,11 @@ TEST(RoundedToFloat32, EveryNumberIsRoundedToFloat) {
     check(a.reflect, b.reflect, "reflect");
     check(a.refract, b.refract, "refract");
     check(a.ior, b.ior, "ior");
+    check3(a.texture.colors[0], b.texture.colors[0], "texture colour 0");
+    check3(a.texture.colors[1], b.texture.colors[1], "texture colour 1");
+    check(a.texture.size, b.texture.size, "texture size");
   }
+  EXPECT_NE(r.materials[2].texture.size, 0.3);
   EXPECT_NE(r.materials[1].ior, 1.33);
   EXPECT_NE(r.materials[1].cook_torrance.roughness, 0.2);
   EXPECT_NE(r.materials[0].cook_torrance.f0.x(), 0.04);

@@ -111,6 +111,24 @@ TEST(SceneLoad, ReadsMaterialsSortedByName) {
   EXPECT_EQ(s.materials[0].cook_torrance.f0, Color::Constant(0.2 * 0.2));
   EXPECT_EQ(s.materials[2].specular_model, SpecularModel::phong);
   EXPECT_EQ(s.materials[2].shininess, 0);
+  // The texture: given on plastic, none elsewhere.
+  EXPECT_EQ(gold.texture.kind, TextureKind::none);
+  const Texture& checker = s.materials[2].texture;
+  EXPECT_EQ(checker.kind, TextureKind::checker);
+  EXPECT_EQ(checker.colors[0], Color(1, 0.9, 0.8));
+  EXPECT_EQ(checker.colors[1], Color(0.1, 0.2, 0.3));
+  EXPECT_EQ(checker.size, 0.3);
+}
+
+TEST(SceneLoad, CheckerSizeDefaultsToOne) {
+  const Scene s = load_scene(kData + "/good/minimal.json");
+  EXPECT_EQ(s.materials[0].texture.kind, TextureKind::none);
+  const json scene = with(minimal_scene(), "/materials/white/texture",
+                          {{"type", "checker"}, {"colors", {{1, 1, 1}, {0, 0, 0}}}});
+  const Scene t = parse(scene);
+  EXPECT_EQ(t.materials[0].texture.kind, TextureKind::checker);
+  EXPECT_EQ(t.materials[0].texture.size, 1.0);
+  EXPECT_EQ(t.materials[0].texture.colors[1], Color(0, 0, 0));
 }
 
 TEST(SceneLoad, ReadsEveryObjectKey) {

@@ -28,9 +28,25 @@ CookTorrance read_cook_torrance(const JsonField& field) {
   return ct;
 }
 
+// {"type": "checker", "colors": [c0, c1], "size": s} (docs/scene-format.md#texture).
+Texture read_texture(const JsonField& field) {
+  field.expect_object({"type", "colors", "size"});
+  Texture t;
+  field.required("type").choice({"checker"});
+  t.kind = TextureKind::checker;
+  const JsonField colors = field.required("colors");
+  if (colors.array_size() != 2)
+    colors.fail("expected an array of 2 colours, got an array of " +
+                std::to_string(colors.array_size()));
+  for (std::size_t i = 0; i < 2; ++i) t.colors[i] = colors.element(i).color();
+  if (const auto s = field.find("size")) t.size = s->positive();
+  return t;
+}
+
 Material read_material(const JsonField& field, const std::string& name) {
   field.expect_object({"ambient", "diffuse", "specular", "emission", "shininess",
-                       "specular_model", "cook_torrance", "reflect", "refract", "ior"});
+                       "specular_model", "cook_torrance", "reflect", "refract", "ior",
+                       "texture"});
   Material m;
   m.name = name;
   m.ambient = color_or(field, "ambient", m.ambient);
@@ -44,6 +60,7 @@ Material read_material(const JsonField& field, const std::string& name) {
   if (const auto w = field.find("reflect")) m.reflect = w->non_negative();
   if (const auto w = field.find("refract")) m.refract = w->non_negative();
   if (const auto ior = field.find("ior")) m.ior = ior->positive();
+  if (const auto t = field.find("texture")) m.texture = read_texture(*t);
   return m;
 }
 

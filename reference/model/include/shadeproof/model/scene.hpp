@@ -72,6 +72,21 @@ struct CookTorrance {
   Color f0{0.04, 0.04, 0.04};
 };
 
+// A solid texture, a function of the world position P of the point being lit (not
+// in the lecture; docs/scene-format.md#texture). `checker`: the cell of P is
+// (floor(x/s), floor(y/s), floor(z/s)); where the sum of the three is even the cell colour is
+// colors[0], where odd colors[1] (floor, not truncation: x = −0.1·s is in cell −1). The
+// cell colour c multiplies, per channel, the terms POV-Ray's pigment multiplies: Ka, Kd and E
+// become c⊗Ka, c⊗Kd, c⊗E; Ks and the reflect/refract weights are not textured. It is
+// evaluated wherever the lighting equation is: per pixel at the shaded point (Phong shading,
+// raycast hits), at p0 (flat), at each vertex (Gouraud).
+enum class TextureKind { none, checker };
+struct Texture {
+  TextureKind kind = TextureKind::none;
+  std::array<Color, 2> colors{Color{1, 1, 1}, Color{1, 1, 1}};  // each component ≥ 0
+  double size = 1.0;                                             // s, the cell's edge, > 0
+};
+
 struct Material {
   std::string name;
   Color ambient{0, 0, 0};   // Ka (per channel: La ⊗ Ma form)
@@ -86,6 +101,7 @@ struct Material {
   double reflect = 0.0;
   double refract = 0.0;
   double ior = 1.5;  // η = η_t/η_i of the object's interior against the outside (air = 1), > 0
+  Texture texture;   // none: Ka, Kd, E as given
 };
 
 // An analytic function of direction (docs/conventions.md gives the exact formula).
