@@ -22,6 +22,7 @@ struct FormulasArgs {
   std::string json, out;
   formulas_report::Options options;
   bool no_timing = false;
+  bool no_plots = false;
 };
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
@@ -47,6 +48,10 @@ int run(const FormulasArgs& args) {
   if (!args.out.empty()) {
     write_file(std::filesystem::path(args.out) / "formulas.md", formulas_report::to_markdown(report));
     write_file(std::filesystem::path(args.out) / "formulas.json", json);
+    if (!args.no_plots) {
+      const std::string why = formulas_report::make_plots(args.out);
+      if (!why.empty()) std::cerr << "warning: no plots: " << why << "\n";
+    }
   }
   if (args.json.empty() && args.out.empty()) std::cout << formulas_report::to_markdown(report);
   return static_cast<int>(model::kExitOk);
@@ -66,6 +71,8 @@ Runner setup(CLI::App& app) {
   command->add_option("--seed", args->options.seed, "Seed of every input set's stream");
   command->add_option("--only", args->options.only, "Only these formulas (by name)");
   command->add_flag("--no-timing", args->no_timing, "Skip the ns/eval column (fully deterministic output)");
+  command->add_flag("--no-plots", args->no_plots,
+                    "With --out: skip the plots (reports/tools/plot_formulas.py, matplotlib)");
   return [args] { return run(*args); };
 }
 

@@ -146,6 +146,40 @@ void evaluate(Formula formula, Target target, Mode mode, std::size_t n, const fl
               static_cast<std::ptrdiff_t>(n), out[k]);
 }
 
+std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
+                                        const model::Mesh& mesh, model::VertexWeighting weighting) {
+  return detail::vertex_normals(world_positions, mesh, weighting);
+}
+
+void shade(const model::Scene& scene, Target target, Mode mode, const float P[3],
+           const float N[3], float out[3]) {
+  const detail::Backend* backend = detail::backend_for(target);
+  if (backend == nullptr)
+    throw model::NotExpressible(std::string("target '") + target_name(target) +
+                                "' is not supported by this CPU or build");
+  const detail::Frame frame = detail::prepare_frame(scene, mode);
+  if (frame.draws.empty()) throw model::NotExpressible("shade: the scene has no object");
+  const detail::Draw& draw = frame.draws.front();
+  // The point as the kernel receives it from the rasterizer: eye-relative, the anchor
+  // fl(P − eye) and the offset (P − eye) − fl(P − eye), both from the double difference.
+  const std::size_t lanes = backend->lanes;
+  std::vector<std::vector<float>> in(9, std::vector<float>(lanes)), res(3, std::vector<float>(lanes));
+  for (int k = 0; k < 3; ++k) {
+    const double rel = static_cast<double>(P[k]) - scene.camera.eye[k];
+    const auto anchor = static_cast<float>(rel);
+    std::fill(in[static_cast<std::size_t>(k)].begin(), in[static_cast<std::size_t>(k)].end(), anchor);
+    std::fill(in[static_cast<std::size_t>(6 + k)].begin(), in[static_cast<std::size_t>(6 + k)].end(),
+              static_cast<float>(rel - static_cast<double>(anchor)));
+    std::fill(in[static_cast<std::size_t>(3 + k)].begin(), in[static_cast<std::size_t>(3 + k)].end(), N[k]);
+  }
+  const float* ip[9];
+  float* op[3];
+  for (std::size_t k = 0; k < 9; ++k) ip[k] = in[k].data();
+  for (std::size_t k = 0; k < 3; ++k) op[k] = res[k].data();
+  backend->shade_points(draw.key, draw.params, lanes, ip, op);
+  for (std::size_t k = 0; k < 3; ++k) out[k] = res[k][0];
+}
+
 }  // namespace hooks
 }  // namespace shadeproof::fast
 #endif  // HWY_ONCE

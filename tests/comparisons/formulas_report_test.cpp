@@ -52,7 +52,13 @@ TEST(FormulasReport, EveryFormulaHasEverySetForNaiveAndDouble) {
                                           "attenuation_inverse_square",
                                           "attenuation_polynomial", "attenuation_clamped",
                                           "beckmann_D", "ggx_D", "cook_torrance_G",
-                                          "fresnel_schlick", "perspective_weights"};
+                                          "fresnel_schlick", "perspective_weights",
+                                          "vertex_normal_average", "vertex_normal_area",
+                                          "vertex_normal_angle", "sphere_normal",
+                                          "multi_light_sum", "direct_illumination_1_light",
+                                          "direct_illumination_3_lights", "cook_torrance",
+                                          "gouraud_scanline", "barycentric_interpolation",
+                                          "phong_normal_interpolation"};
   std::set<std::string> present;
   for (const FormulaInfo& f : r.formulas) {
     present.insert(f.name);
@@ -85,10 +91,15 @@ TEST(FormulasReport, DoubleBeatsNaiveFloatOnPhongAtShininess1e4) {
 TEST(FormulasReport, ReferenceAt256AgreesWith512To240Bits) {
   ASSERT_FALSE(reduced().reference.empty());
   for (const ReferenceCheck& c : reduced().reference) {
-    // Refraction near TIR and the exact Fresnel at η → 1 lose log2 κ bits in any precision:
-    // measured against κ. Values beyond float range are not compared (see measure.cpp).
+    // Refraction near TIR, the exact Fresnel at η → 1, cancelling vertex normals and the
+    // whole Cook–Torrance at its peak and at grazing lose log2 κ bits in any precision:
+    // measured against κ (each formula's condition function states it). Values beyond float range are not compared (see measure.cpp).
     EXPECT_GE(c.min_conditioned_bits, 240) << c.formula << " / " << c.input_set;
-    if (c.formula.rfind("refract", 0) != 0 && c.formula != "fresnel_exact") {
+    const bool conditioned = std::any_of(reduced().rows.begin(), reduced().rows.end(),
+                                         [&](const Measurement& m) {
+                                           return m.formula == c.formula && m.conditioned;
+                                         });
+    if (!conditioned) {
       EXPECT_GE(c.min_agreeing_bits, 240) << c.formula << " / " << c.input_set;
     }
   }

@@ -1,8 +1,7 @@
 // The catalogue's geometric formulas: face normal, normalisation, reflection, Snell's
-// refraction (cos θt and T, with TIR), perspective-correct weights, Gouraud's scanline.
+// refraction (cos θt and T, with TIR).
 #include "inputs.hpp"
 
-#include "shadeproof/formulas/interpolation.hpp"
 #include "shadeproof/formulas/normals.hpp"
 #include "shadeproof/formulas/reflection.hpp"
 
@@ -39,20 +38,6 @@ struct RefractT {
     put(out, f::refract(vec(in), vec(in + 3), p[0]).T);
   }
 };
-struct PerspectiveWeights {  // in: b0 b1 b2 w0 w1 w2
-  template <class S>
-  static void eval(const S* in, const S*, S* out) {
-    const auto b = f::perspective_weights(in[0], in[1], in[2], in[3], in[4], in[5]);
-    std::copy(b.begin(), b.end(), out);
-  }
-};
-struct ScanlineA {  // in: I1 I2 y1 y2 ys
-  template <class S>
-  static void eval(const S* in, const S*, S* out) {
-    out[0] = f::gouraud_scanline_a(in[0], in[1], in[2], in[3], in[4]);
-  }
-};
-
 // cos θt = √r, r = 1 − (1 − c²)/η², c = N·L: relative perturbations u of the components and
 // of η change r by ≤ 2u(|c| + 1 − c²)/η², so cos θt has κ = (|c| + 1 − c²)/(η² r), at least 1.
 double refraction_condition(const float* in, const float* p) {
@@ -87,6 +72,10 @@ std::vector<InputSet> refraction_sets() {
       sets.push_back({"near TIR eta=" + n, {eta}, [cc](Rng& rng, float* in) {
                         const double s = rng.uniform() < 0.5 ? -1 : 1;
                         light_at_cos(rng, in, cc * (1 + s * std::pow(10.0, rng.uniform(-7, -2))));
+                      }});
+      // At the critical angle itself (cos θt = 0 exactly, up to the rounding of the inputs).
+      sets.push_back({"at TIR (critical angle) eta=" + n, {eta}, [cc](Rng& rng, float* in) {
+                        light_at_cos(rng, in, cc);
                       }});
     }
   }
@@ -133,9 +122,9 @@ std::vector<FormulaDef> geometry_formulas() {
   }
   {
     auto d = define<Normalize>("normalize", "Normalisation: n ← n/|n|", 3, 3, "v", "v/|v|");
-    d.fast = {hook_id(fast::hooks::Formula::normalize), 3, 3,
+    d.fast = hooked(hook_id(fast::hooks::Formula::normalize), 3, 3,
               [](const float* in, const float*, float* h, float*) { std::copy(in, in + 3, h); },
-              nullptr};
+              nullptr);
     auto scaled = [](double lo, double hi) {
       return [lo, hi](Rng& rng, float* in) {
         store(in, std::pow(10.0, rng.uniform(lo, hi)) * random_unit(rng));
@@ -150,7 +139,7 @@ std::vector<FormulaDef> geometry_formulas() {
   }
   {
     auto d = define<Reflect>("reflect", "Angle of Reflection: R = 2(N·L)N − L", 6, 3, "L, N", "R");
-    d.fast = {hook_id(fast::hooks::Formula::reflect_view), 6, 3, adapt_light_normal, nullptr};
+    d.fast = hooked(hook_id(fast::hooks::Formula::reflect_view), 6, 3, adapt_light_normal, nullptr);
     d.sets.push_back({"random", {}, [](Rng& rng, float* in) {
                         light_at_cos(rng, in, rng.uniform(-1, 1));
                       }});
@@ -175,52 +164,13 @@ std::vector<FormulaDef> geometry_formulas() {
                               6, 3, "L, N; η", "T");
     d.condition = refraction_condition;
     // The fast path returns R_v at TIR where the lecture's T is 0: those points are excluded.
-    d.fast = {hook_id(fast::hooks::Formula::refract_view), 6, 3, adapt_light_normal,
+    d.fast = hooked(hook_id(fast::hooks::Formula::refract_view), 6, 3, adapt_light_normal,
               [](const float* in, const float* p) {
                 const double c = dot_double(in, in + 3);
                 return 1 - (1 - c * c) / (double(p[0]) * double(p[0])) < 0;
-              }};
+              });
     d.sets = refraction_sets();
     d.sets.push_back(nan_inf_set(6, {1.5f}));
-    out.push_back(std::move(d));
-  }
-  {
-    auto d = define<PerspectiveWeights>("perspective_weights",
-                                        "Perspective-correct: b_i' = (b_i/w_i)/Σ b_j/w_j", 6, 3,
-                                        "b0, b1, b2, w0, w1, w2", "b0', b1', b2'");
-    auto weights = [](double wlo, double whi) {
-      return [wlo, whi](Rng& rng, float* in) {
-        const double u = rng.uniform(), v = rng.uniform();
-        const double b0 = std::min(u, v), b1 = std::max(u, v) - b0;
-        in[0] = float(b0), in[1] = float(b1), in[2] = float(1 - b0 - b1);
-        for (int k = 3; k < 6; ++k) in[k] = float(std::pow(10.0, rng.uniform(0, 2)));
-        in[3 + int(rng.uniform() * 3) % 3] = float(std::pow(10.0, rng.uniform(wlo, whi)));
-      };
-    };
-    d.sets.push_back({"random w in [1, 100]", {}, weights(0, 2)});
-    d.sets.push_back({"w -> 0+ (one w in [1e-30, 1e-6])", {}, weights(-30, -6)});
-    d.sets.push_back(nan_inf_set(6));
-    out.push_back(std::move(d));
-  }
-  {
-    auto d = define<ScanlineA>("gouraud_scanline",
-                               "Gouraud: I_a = I1 − (I1 − I2)(y1 − ys)/(y1 − y2)", 5, 1,
-                               "I1, I2, y1, y2, ys", "I_a");
-    d.sets.push_back({"random", {}, [](Rng& rng, float* in) {
-                        in[0] = float(rng.uniform()), in[1] = float(rng.uniform());
-                        in[2] = float(rng.uniform(0, 1000)), in[3] = float(rng.uniform(0, 1000));
-                        in[4] = float(double(in[2]) + rng.uniform() * (double(in[3]) - double(in[2])));
-                      }});
-    d.sets.push_back({"y1 ≈ y2 (adjacent floats)", {}, [](Rng& rng, float* in) {
-                        in[0] = float(rng.uniform()), in[1] = float(rng.uniform());
-                        in[2] = float(rng.uniform(0, 1000));
-                        in[3] = std::nextafter(in[2], kInf);
-                        in[4] = rng.uniform() < 0.5 ? in[2] : in[3];
-                      }});
-    d.sets.push_back({"y1 = y2 (0/0)", {}, [](Rng& rng, float* in) {
-                        in[0] = float(rng.uniform()), in[1] = float(rng.uniform());
-                        in[2] = in[3] = in[4] = float(rng.uniform(0, 1000));
-                      }});
     out.push_back(std::move(d));
   }
   return out;

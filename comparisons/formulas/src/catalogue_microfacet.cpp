@@ -37,13 +37,13 @@ struct Exact {  // in: c; params: η
 // The hook's D takes N·H and sin²α = 1 − (N·H)² (the kernels form it as |N×H|²): here the
 // correctly rounded sin²α of the float N·H (exact in double: N·H² has 48 bits).
 FastForm fast_distribution(int hook) {
-  return {hook, 2, 1,
+  return hooked(hook, 2, 1,
           [](const float* in, const float* p, float* h, float* hp) {
             h[0] = in[0];
             h[1] = static_cast<float>(1.0 - double(in[0]) * double(in[0]));
             hp[0] = p[0];
           },
-          nullptr};
+          nullptr);
 }
 
 // The exact Fresnel F depends on η through g = √(η² − 1 + c²), and (g − c) ≈ (η² − 1)/(g + c)
@@ -100,9 +100,9 @@ std::vector<FormulaDef> microfacet_formulas() {
   {
     auto d = define<G>("cook_torrance_G", "Cook–Torrance G = min(1, 2(N·H)(N·V)/(V·H), …)", 4, 1,
                        "N·H, N·V, N·L, V·H", "G");
-    d.fast = {hook_id(fast::hooks::Formula::cook_torrance_g), 4, 1,
+    d.fast = hooked(hook_id(fast::hooks::Formula::cook_torrance_g), 4, 1,
               [](const float* in, const float*, float* h, float*) { std::copy(in, in + 4, h); },
-              nullptr};
+              nullptr);
     d.sets.push_back({"random in (0, 1]", {}, [](Rng& rng, float* in) {
                         for (int k = 0; k < 4; ++k) in[k] = float(rng.uniform(1e-3, 1));
                       }});
@@ -117,9 +117,9 @@ std::vector<FormulaDef> microfacet_formulas() {
   {
     auto d = define<Schlick>("fresnel_schlick", "Schlick: F0 + (1 − F0)(1 − c)⁵", 1, 1, "c; F0",
                              "F");
-    d.fast = {hook_id(fast::hooks::Formula::fresnel_schlick), 1, 1,
+    d.fast = hooked(hook_id(fast::hooks::Formula::fresnel_schlick), 1, 1,
               [](const float* in, const float* p, float* h, float* hp) { h[0] = in[0], hp[0] = p[0]; },
-              nullptr};
+              nullptr);
     for (float f0 : {0.04f, 0.9f}) {
       const std::string name = "F0=" + std::to_string(f0).substr(0, 4);
       d.sets.push_back({"random c " + name, {f0}, [](Rng& rng, float* in) { in[0] = float(rng.uniform()); }});
@@ -132,9 +132,9 @@ std::vector<FormulaDef> microfacet_formulas() {
     auto d = define<Exact>("fresnel_exact", "Fresnel (exact, unpolarised dielectric)", 1, 1,
                            "c; η", "F");
     d.condition = fresnel_condition;
-    d.fast = {hook_id(fast::hooks::Formula::fresnel_exact), 1, 1,
+    d.fast = hooked(hook_id(fast::hooks::Formula::fresnel_exact), 1, 1,
               [](const float* in, const float* p, float* h, float* hp) { h[0] = in[0], hp[0] = p[0]; },
-              nullptr};
+              nullptr);
     for (float eta : {1.5f, 2.42f, 1 + 0x1p-20f}) {
       const std::string name = eta < 1.1f ? "eta=1+2^-20" : "eta=" + std::to_string(eta).substr(0, 4);
       d.sets.push_back({"random c " + name, {eta}, [](Rng& rng, float* in) { in[0] = float(rng.uniform(1e-3, 1)); }});

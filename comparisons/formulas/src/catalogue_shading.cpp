@@ -84,13 +84,13 @@ std::vector<InputSet> specular_sets() {
 // The fast path's attenuation min(1/(k0 + k1·d + k2·d²), max): k from the set's parameters,
 // or (0, 0, 1) for the inverse square law.
 FastForm fast_attenuation(bool k_from_params, float max) {
-  return {hook_id(fast::hooks::Formula::attenuation), 1, 1,
+  return hooked(hook_id(fast::hooks::Formula::attenuation), 1, 1,
           [=](const float* in, const float* p, float* h, float* hp) {
             h[0] = in[0];
             for (int i = 0; i < 3; ++i) hp[i] = k_from_params ? p[i] : (i == 2 ? 1.0f : 0.0f);
             hp[3] = max;
           },
-          nullptr};
+          nullptr);
 }
 
 std::vector<InputSet> distance_sets(std::vector<float> k) {
@@ -151,11 +151,11 @@ std::vector<FormulaDef> shading_formulas() {
   {
     auto d = define<Phong>("phong_specular", "Phong: max(R·V, 0)^n", 6, 1, "R, V; n",
                            "(R·V)^n");
-    d.fast = {hook_id(fast::hooks::Formula::phong_specular), 6, 1,
+    d.fast = hooked(hook_id(fast::hooks::Formula::phong_specular), 6, 1,
               [](const float* in, const float* p, float* h, float* hp) {
                 std::copy(in, in + 6, h), hp[0] = p[0];
               },
-              nullptr};
+              nullptr);
     d.sets = specular_sets();
     out.push_back(std::move(d));
   }
@@ -173,11 +173,11 @@ std::vector<FormulaDef> shading_formulas() {
   {
     auto d = define<Blinn>("blinn_specular", "Blinn: max(N·H, 0)^n", 6, 1, "N, H; n",
                            "(N·H)^n");
-    d.fast = {hook_id(fast::hooks::Formula::blinn_specular), 6, 1,
+    d.fast = hooked(hook_id(fast::hooks::Formula::blinn_specular), 6, 1,
               [](const float* in, const float* p, float* h, float* hp) {
                 std::copy(in, in + 6, h), hp[0] = p[0];
               },
-              nullptr};
+              nullptr);
     d.sets = specular_sets();
     out.push_back(std::move(d));
   }

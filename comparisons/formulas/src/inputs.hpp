@@ -79,6 +79,10 @@ inline InputSet nan_inf_set(int inputs, std::vector<float> params = {}) {
 std::vector<FormulaDef> geometry_formulas();
 std::vector<FormulaDef> shading_formulas();
 std::vector<FormulaDef> microfacet_formulas();
+Contract contract_for(const std::string& name);
+std::vector<FormulaDef> normal_formulas();
+std::vector<FormulaDef> illumination_formulas();
+std::vector<FormulaDef> interpolation_formulas();
 
 }  // namespace shadeproof::formulas_report::detail
 

@@ -45,50 +45,63 @@ Points generate(const FormulaDef& def, const InputSet& set, const Options& optio
   return pts;
 }
 
-// Agreeing bits of a (256) and b (512): −log2 |a − b|/|b|, evaluated at b's precision. Only
-// where b is within float's range: the reference is used rounded to float, and a value far
-// beyond it (Beckmann's exp(−10⁸)) rounds to 0 or ∞ whatever its last bits.
+// Agreeing bits of a (p bits) and b (2p): −log2 |a − b|/|b|, both carried at well over 2p
+// bits so that the difference is exact. Only where b is within float's range: the reference
+// is used rounded to float, and a value far beyond it (Beckmann's exp(−10⁸)) rounds to 0 or
+// ∞ whatever its last bits.
 double agreeing_bits(const mpfr_float& a, const mpfr_float& b) {
   if (isnan(a) && isnan(b)) return 512;
   if (a == b) return 512;  // equal, or the same infinity
   if (isfinite(b) && (abs(b) < mpfr_float(0x1p-150) || abs(b) > mpfr_float(0x1p128))) return 512;
   if (isnan(a) || isnan(b) || isinf(a) || isinf(b) || b == 0) return 0;
-  const mpfr_float rel = abs(mpfr_float(a - b) / b);
+  const mpfr_float wide_a(a, 400), wide_b(b, 400);  // 400 decimal digits: > 1300 bits
+  const mpfr_float rel = abs(mpfr_float(wide_a - wide_b) / wide_b);
   if (rel == 0) return 512;
   return std::min(512.0, -static_cast<double>(log2(rel)));
+}
+
+// The formula at `bits` bits on the float inputs x and the set's parameters.
+void evaluate_at(const FormulaDef& def, const InputSet& set, const float* x, int bits,
+                 std::vector<mpfr_float>& out) {
+  const MpfrPrecision scope(bits);
+  std::vector<mpfr_float> in(static_cast<std::size_t>(def.inputs)), p(set.params.size());
+  for (std::size_t k = 0; k < in.size(); ++k) in[k] = mpfr_float(double(x[k]));
+  for (std::size_t k = 0; k < p.size(); ++k) p[k] = mpfr_float(double(set.params[k]));
+  out.assign(static_cast<std::size_t>(def.outputs), mpfr_float(0));
+  def.mp(in.data(), p.data(), out.data());
 }
 
 Reference reference(const FormulaDef& def, const InputSet& set, const Points& pts) {
   Reference ref;
   const auto no = static_cast<std::size_t>(def.outputs), ni = static_cast<std::size_t>(def.inputs);
   ref.out.assign(pts.n * no, 0.0f);
-  ref.min_bits = 512;
-  ref.min_conditioned_bits = 512;
-  // Single-threaded: the 256-bit scope nests inside the 512-bit one, on this thread only.
-  const MpfrPrecision high(512);
-  std::vector<mpfr_float> in_hi(ni), p_hi(set.params.size()), out_hi(no);
-  std::vector<mpfr_float> in_lo(ni), p_lo(set.params.size()), out_lo(no);
+  ref.exact.assign(pts.n * no, 0.0);
+  constexpr int kLevels[] = {64, 113, 256};
+  for (const int p : kLevels) ref.levels.push_back({p, 512, 512});
+  // Single-threaded: each lower precision's scope nests inside the 512-bit one, on this
+  // thread only (MpfrPrecision).
+  const MpfrPrecision outer(512);
+  std::vector<mpfr_float> lo, hi;
   for (std::size_t i = 0; i < pts.n; ++i) {
     const float* x = pts.in.data() + i * ni;
-    for (std::size_t k = 0; k < ni; ++k) in_hi[k] = mpfr_float(double(x[k]));
-    for (std::size_t k = 0; k < set.params.size(); ++k) p_hi[k] = mpfr_float(double(set.params[k]));
-    def.mp(in_hi.data(), p_hi.data(), out_hi.data());
-    {
-      const MpfrPrecision low(256);
-      for (std::size_t k = 0; k < ni; ++k) in_lo[k] = mpfr_float(double(x[k]));
-      for (std::size_t k = 0; k < set.params.size(); ++k) p_lo[k] = mpfr_float(double(set.params[k]));
-      for (auto& o : out_lo) o = mpfr_float(0);
-      def.mp(in_lo.data(), p_lo.data(), out_lo.data());
-    }
     const double log_kappa =
         def.condition != nullptr ? std::log2(def.condition(x, set.params.data())) : 0.0;
-    for (std::size_t k = 0; k < no; ++k) {
-      ref.out[i * no + k] = formulas::to_float(out_lo[k]);
-      const double bits = agreeing_bits(out_lo[k], out_hi[k]);
-      ref.min_bits = std::min(ref.min_bits, bits);
-      ref.min_conditioned_bits = std::min(ref.min_conditioned_bits, std::min(512.0, bits + log_kappa));
+    for (Convergence& level : ref.levels) {
+      evaluate_at(def, set, x, level.bits, lo);
+      evaluate_at(def, set, x, 2 * level.bits, hi);
+      for (std::size_t k = 0; k < no; ++k) {
+        if (level.bits == 256) {
+          ref.out[i * no + k] = formulas::to_float(lo[k]);
+          ref.exact[i * no + k] = lo[k].convert_to<double>();
+        }
+        const double bits = agreeing_bits(lo[k], hi[k]);
+        level.min_agreeing_bits = std::min(level.min_agreeing_bits, bits);
+        level.min_conditioned_bits = std::min(level.min_conditioned_bits, std::min(512.0, bits + log_kappa));
+      }
     }
   }
+  ref.min_bits = ref.levels.back().min_agreeing_bits;
+  ref.min_conditioned_bits = ref.levels.back().min_conditioned_bits;
   return ref;
 }
 

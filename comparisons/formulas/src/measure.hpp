@@ -15,9 +15,11 @@ struct Points {
 };
 
 struct Reference {
-  std::vector<float> out;  // n × outputs: the 256-bit value rounded once to float
+  std::vector<float> out;     // n × outputs: the 256-bit value rounded once to float
+  std::vector<double> exact;  // the same rounded once to double (for the contracts)
   double min_bits = 512;   // 256 against 512 bits, over all points and outputs
   double min_conditioned_bits = 512;
+  std::vector<Convergence> levels;  // p against 2p for p = 64, 113, 256
 };
 
 Points generate(const FormulaDef& def, const InputSet& set, const Options& options);
@@ -26,6 +28,12 @@ Reference reference(const FormulaDef& def, const InputSet& set, const Points& pt
 Measurement compare(const FormulaDef& def, const InputSet& set, const Points& pts,
                     const Reference& ref, const std::vector<float>& got,
                     const std::vector<char>& excluded);
+#if SHADEPROOF_HAVE_FAST
+// The fast path's kernel of `def` (def.fast.present()) on target and mode (fast::Target,
+// fast::Mode as int), n × outputs floats into out.
+void run_fast(int target, int mode, const FormulaDef& def, const InputSet& set,
+              const Points& pts, std::vector<float>& out);
+#endif
 // ns per point of `pass`, which evaluates all `points` once.
 double time_ns(std::size_t points, const std::function<void()>& pass);
 

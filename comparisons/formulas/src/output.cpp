@@ -48,7 +48,8 @@ nlohmann::json to_json(const Report& r) {
   j["variants"] = r.variants;
   for (const FormulaInfo& f : r.formulas)
     j["formulas"].push_back({{"name", f.name}, {"lecture", f.lecture}, {"inputs", f.inputs},
-                             {"outputs", f.outputs}, {"input_sets", f.sets}});
+                             {"outputs", f.outputs}, {"input_sets", f.sets},
+                             {"fast_path", f.fast}, {"no_fast_hook", f.no_fast_hook}});
   for (const Measurement& m : r.rows) {
     nlohmann::json row = {{"formula", m.formula}, {"variant", m.variant},
                           {"input_set", m.input_set}, {"points", m.points},
@@ -61,11 +62,18 @@ nlohmann::json to_json(const Report& r) {
     row["ns_per_eval"] = m.ns_per_eval >= 0 ? nlohmann::json(m.ns_per_eval) : nlohmann::json();
     j["measurements"].push_back(std::move(row));
   }
-  for (const ReferenceCheck& c : r.reference)
+  for (const ReferenceCheck& c : r.reference) {
+    nlohmann::json levels = nlohmann::json::array();
+    for (const Convergence& l : c.levels)
+      levels.push_back({{"bits", l.bits}, {"against_bits", 2 * l.bits},
+                        {"min_agreeing_bits", l.min_agreeing_bits},
+                        {"min_agreeing_bits_plus_log2_condition", l.min_conditioned_bits}});
     j["reference_check"].push_back({{"formula", c.formula}, {"input_set", c.input_set},
                                     {"min_agreeing_bits", c.min_agreeing_bits},
                                     {"min_agreeing_bits_plus_log2_condition",
-                                     c.min_conditioned_bits}});
+                                     c.min_conditioned_bits},
+                                    {"convergence", levels}});
+  }
   return j;
 }
 
@@ -113,6 +121,14 @@ std::string to_markdown(const Report& r) {
        << (best ? fmt(n.conditioned ? best->max_conditioned_ulp : best->max_ulp) : "—") << " |\n";
   }
   md << "\n";
+  md << "![max bits of error per formula and variant](formulas_bits.png)\n\n"
+     << "![error against time per formula](formulas_error_time.png)\n\n"
+     << "(`shadeproof formulas --out DIR` draws both from formulas.json with "
+     << "reports/tools/plot_formulas.py; docs/formulas.md reads the results in prose.)\n\n";
+  md << "Formulas without a fast-path variant, and why:\n\n";
+  for (const FormulaInfo& f : r.formulas)
+    if (!f.fast) md << "- " << f.name << ": " << (f.no_fast_hook.empty() ? "not in this build" : f.no_fast_hook) << "\n";
+  md << "\n";
   double min_ref = 512, min_ref_cond = 512;
   for (const ReferenceCheck& c : r.reference) {
     min_ref = std::min(min_ref, c.min_agreeing_bits);
@@ -125,7 +141,9 @@ std::string to_markdown(const Report& r) {
 
   for (const FormulaInfo& f : r.formulas) {
     md << "## " << f.name << "\n\n" << f.lecture << ". Inputs: " << f.inputs
-       << "; output: " << f.outputs << ".\n\n"
+       << "; output: " << f.outputs << ".";
+    if (!f.fast && !f.no_fast_hook.empty()) md << " No fast-path variant: " << f.no_fast_hook << ".";
+    md << "\n\n"
        << "| input set | variant | max ulp | mean ulp | max bits | mean bits | ";
     const bool cond = std::any_of(r.rows.begin(), r.rows.end(), [&](const Measurement& m) {
       return m.formula == f.name && m.conditioned;
@@ -146,11 +164,51 @@ std::string to_markdown(const Report& r) {
       }
     md << "\n";
   }
-  md << "## Reference convergence (256 against 512 bits)\n\n| formula | input set | min agreeing "
-        "bits | + log2 κ |\n|---|---|---|---|\n";
-  for (const ReferenceCheck& c : r.reference)
-    md << "| " << c.formula << " | " << c.input_set << " | " << fmt(c.min_agreeing_bits, 1)
-       << " | " << fmt(c.min_conditioned_bits, 1) << " |\n";
+  md << "## NaN and Inf inputs\n\n"
+     << "Each formula's `nan_inf_inputs` set replaces one input of every point by NaN, +inf or "
+     << "−inf. The defined output is the reference's (MPFR: NaN propagates through arithmetic, "
+     << "max(NaN, 0) and comparisons with NaN are false, so a clamp or a branch may turn it "
+     << "into a number). Per variant: points with a NaN output, an infinite output, only "
+     << "finite outputs, and `≠NaN` points where exactly one of variant and reference is NaN "
+     << "(a NaN hidden as a number, or a number turned into NaN). The renderers count "
+     << "non-finite pixels in their logs.\n\n"
+     << "| formula | variant | NaN | Inf | finite | ≠NaN |\n|---|---|---|---|---|---|\n";
+  for (const FormulaInfo& f : r.formulas)
+    for (const std::string& v : r.variants) {
+      const Measurement* m = find(r, f.name, "nan_inf_inputs", v);
+      if (m == nullptr) continue;
+      std::size_t finite = 0;
+      finite = m->points - m->excluded - std::min(m->points - m->excluded, m->nan_produced + m->inf_produced);
+      md << "| " << f.name << " | " << v << " | " << m->nan_produced << " | " << m->inf_produced
+         << " | ≥ " << finite << " | " << m->special_mismatch << " |\n";
+    }
+  md << "\n";
+
+  md << "## Reference convergence (p against 2p bits)\n\n"
+     << "Per formula, the fewest bits in which the reference at p bits agrees with itself at 2p "
+     << "bits over all its input sets (relative difference of every output; capped at 512), "
+     << "and in parentheses with log2 κ added back for the conditioned formulas. The columns "
+     << "should read about p: the reference converges, and at 256 bits its error is far below "
+     << "float32's 24.\n\n"
+     << "| formula | 64 vs 128 | 113 vs 226 | 256 vs 512 | worst set at 256 |\n|---|---|---|---|---|\n";
+  for (const FormulaInfo& f : r.formulas) {
+    double lv[3] = {512, 512, 512}, lc[3] = {512, 512, 512};
+    std::string worst;
+    for (const ReferenceCheck& c : r.reference) {
+      if (c.formula != f.name) continue;
+      for (std::size_t k = 0; k < std::min<std::size_t>(3, c.levels.size()); ++k) {
+        if (k == 2 && c.levels[k].min_agreeing_bits < lv[k]) worst = c.input_set;
+        lv[k] = std::min(lv[k], c.levels[k].min_agreeing_bits);
+        lc[k] = std::min(lc[k], c.levels[k].min_conditioned_bits);
+      }
+    }
+    md << "| " << f.name;
+    for (int k = 0; k < 3; ++k) {
+      md << " | " << fmt(lv[k], 1);
+      if (lc[k] != lv[k]) md << " (" << fmt(lc[k], 1) << ")";
+    }
+    md << " | " << (worst.empty() ? "—" : worst) << " |\n";
+  }
   return md.str();
 }
 

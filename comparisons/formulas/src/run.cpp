@@ -41,29 +41,6 @@ void run_scalar(const FormulaDef& def, const InputSet& set, const Points& pts,
   }
 }
 
-#if SHADEPROOF_HAVE_FAST
-void run_fast(fast::Target target, fast::Mode mode, const FormulaDef& def, const InputSet& set,
-              const Points& pts, std::vector<float>& out) {
-  const auto& ff = def.fast;
-  const auto hi = static_cast<std::size_t>(ff.hook_inputs), ho = static_cast<std::size_t>(ff.hook_outputs);
-  std::vector<std::vector<float>> in(hi, std::vector<float>(pts.n)), res(ho, std::vector<float>(pts.n));
-  std::vector<float> h(hi), params(4, 0.0f);
-  for (std::size_t i = 0; i < pts.n; ++i) {
-    ff.adapt(pts.in.data() + i * def.inputs, set.params.data(), h.data(), params.data());
-    for (std::size_t k = 0; k < hi; ++k) in[k][i] = h[k];
-  }
-  std::vector<const float*> ip;
-  std::vector<float*> op;
-  for (auto& v : in) ip.push_back(v.data());
-  for (auto& v : res) op.push_back(v.data());
-  fast::hooks::evaluate(static_cast<fast::hooks::Formula>(ff.hook), target, mode, pts.n, ip.data(),
-                        op.data(), params.data());
-  const auto no = static_cast<std::size_t>(def.outputs);
-  for (std::size_t i = 0; i < pts.n; ++i)
-    for (std::size_t k = 0; k < std::min(no, ho); ++k) out[i * no + k] = res[k][i];
-}
-#endif
-
 std::vector<Variant> variants() {
   std::vector<Variant> v;
   auto always = [](const FormulaDef&) { return true; };
@@ -85,9 +62,11 @@ std::vector<Variant> variants() {
       const std::string name = std::string("fast_") +
                                (mode == fast::Mode::accurate ? "accurate" : "fast") + "_" +
                                fast::target_name(t);
-      v.push_back({name, [](const FormulaDef& d) { return d.fast.hook >= 0; },
+      v.push_back({name, [](const FormulaDef& d) { return d.fast.present(); },
                    [t, mode](const FormulaDef& d, const InputSet& s, const Points& p,
-                             std::vector<float>& o) { run_fast(t, mode, d, s, p, o); }});
+                             std::vector<float>& o) {
+                     detail::run_fast(static_cast<int>(t), static_cast<int>(mode), d, s, p, o);
+                   }});
     }
 #endif
   return v;
@@ -123,12 +102,18 @@ Report run(const Options& options) {
     if (!options.only.empty() &&
         std::find(options.only.begin(), options.only.end(), def.name) == options.only.end())
       continue;
-    FormulaInfo info{def.name, def.lecture, def.input_doc, def.output_doc, {}};
+    FormulaInfo info{def.name, def.lecture, def.input_doc, def.output_doc, {}, false, {}};
+    info.fast = std::any_of(all.begin(), all.end(), [&](const Variant& v) {
+      return v.name.rfind("fast_", 0) == 0 && v.applies(def);
+    });
+    for (const detail::NoHook& h : detail::no_hook_reasons())
+      if (h.formula == def.name && !info.fast) info.no_fast_hook = h.reason;
     for (const InputSet& set : def.sets) {
       info.sets.push_back(set.name);
       const Points pts = detail::generate(def, set, options);
       const detail::Reference ref = detail::reference(def, set, pts);
-      report.reference.push_back({def.name, set.name, ref.min_bits, ref.min_conditioned_bits});
+      report.reference.push_back(
+          {def.name, set.name, ref.min_bits, ref.min_conditioned_bits, ref.levels});
       for (const Variant& v : all) {
         if (!v.applies(def)) continue;
         std::vector<float> got(pts.n * static_cast<std::size_t>(def.outputs), 0.0f);

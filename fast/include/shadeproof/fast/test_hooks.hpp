@@ -4,6 +4,7 @@
 #pragma once
 
 #include "shadeproof/fast/fast_renderer.hpp"
+#include "shadeproof/model/scene.hpp"
 
 #include <cstddef>
 #include <vector>
@@ -46,5 +47,19 @@ const std::vector<FormulaInfo>& formulas();
 // params the uniform parameters. Throws model::NotExpressible if the target is unsupported.
 void evaluate(Formula formula, Target target, Mode mode, std::size_t n, const float* const* in,
               float* const* out, const float* params = nullptr);
+
+// The fast path's vertex normals (normals.cpp, in double) of a world-space mesh: the
+// lecture's n = Σnᵢ/|Σnᵢ| with the object's weighting, one per mesh vertex.
+std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
+                                        const model::Mesh& mesh, model::VertexWeighting weighting);
+
+// The fast path's shading of one point P (world space) with normal N under `scene`'s lights,
+// viewer and the material of its object 0: the frame's own parameters (prepare_frame: the
+// colour products in double rounded once, P − eye in double as an anchor plus offset), then
+// the draw's own shading kernel (shade-inl.h ShadePoints) on every lane of one vector.
+// out: R, G, B. Throws model::NotExpressible if the target is unsupported or the scene is
+// not one the fast path draws.
+void shade(const model::Scene& scene, Target target, Mode mode, const float P[3],
+           const float N[3], float out[3]);
 
 }  // namespace shadeproof::fast::hooks

@@ -45,15 +45,25 @@ struct Measurement {
 // The reference at 256 bits against 512 bits on one input set: the fewest bits in which they
 // agree over all points and outputs (relative difference, both-NaN and equal values skipped;
 // capped at 512), and the same plus log2 κ for conditioned formulas.
-struct ReferenceCheck {
-  std::string formula, input_set;
+// The same at p against 2p bits, for p = 64, 113 (quadruple's significand) and 256: the
+// reference's own convergence (capped at 512).
+struct Convergence {
+  int bits = 0;  // p
   double min_agreeing_bits = 512;
   double min_conditioned_bits = 512;
+};
+struct ReferenceCheck {
+  std::string formula, input_set;
+  double min_agreeing_bits = 512;      // p = 256
+  double min_conditioned_bits = 512;
+  std::vector<Convergence> levels;     // p = 64, 113, 256
 };
 
 struct FormulaInfo {
   std::string name, lecture, inputs, outputs;
   std::vector<std::string> sets;
+  bool fast = false;         // the fast path's own formulation is measured
+  std::string no_fast_hook;  // otherwise, why not
 };
 
 struct Report {
@@ -74,6 +84,33 @@ std::vector<std::string> formula_names();
 nlohmann::json to_json(const Report& report);
 // reports/formulas.md: a table per formula and a short reading of the results.
 std::string to_markdown(const Report& report);
+
+// One stated contract of the fast path (fast/src/kernels-inl.h, hooks::FormulaInfo) on one
+// input set, one mode and one target: the error of each point inside the contract's domain
+// against its bound there. Error: |got − exact|/ulp, the exact value the 256-bit reference
+// rounded to double, ulp that of each output's exact value as a float (or of 1, 2⁻²³, for
+// the contracts stated in ulp of 1); per point the largest over the outputs.
+struct ContractCheck {
+  std::string formula, input_set, mode, target;
+  std::size_t points = 0, checked = 0, outside = 0;  // outside: not in the stated domain
+  double max_ratio = 0;  // max error/bound over the checked points; ≤ 1: the contract holds
+  double error_at_worst = 0, bound_at_worst = 0;
+  bool absolute = false;
+  std::string kappa;  // how κ is formed, where the bound is a multiple of it
+  std::vector<std::string> worst_input;
+};
+
+// The names of the fast path's targets on this CPU (fast::target_name), empty without it.
+std::vector<std::string> fast_targets();
+// Every stated contract on `target`, both modes, over the catalogue's sets (options.samples
+// seeded points each, options.only respected). Throws model::InputError for an unknown target.
+std::vector<ContractCheck> check_contracts(const Options& options, const std::string& target);
+
+// Runs reports/tools/plot_formulas.py (matplotlib) on out_dir/formulas.json, writing
+// out_dir/formulas_bits.png and out_dir/formulas_error_time.png. Returns "" or the reason it
+// could not (no python3, no matplotlib, the script failed). The interpreter and the tools
+// folder are the build's (SHADEPROOF_PYTHON, SHADEPROOF_TOOLS_DIR override them).
+std::string make_plots(const std::string& out_dir);
 
 // The ULP distance of two floats: their distance in the ordered list of floats (±0 equal,
 // infinities the ends of the list). NaN is handled by the caller.

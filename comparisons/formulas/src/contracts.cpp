@@ -1,0 +1,141 @@
+// The fast path's contracts (fast/src/kernels-inl.h, hooks::FormulaInfo) as functions of a
+// catalogue point: the domain each comment states, and the bound in ulp there. Fixed bounds
+// come from hooks::formulas() itself; the input-dependent ones (FormulaInfo < 0) restate the
+// comment's expression. Ill-conditioned cases are bounded by a multiple of κ.
+#include "inputs.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace shadeproof::formulas_report::detail {
+namespace {
+
+constexpr double kOutside = std::numeric_limits<double>::quiet_NaN();
+
+bool finite(const float* x, int n) {
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(x[k])) return false;
+  return true;
+}
+
+// |v| within 2⁻²² of 1: a unit vector rounded to float (the "unit" of the contracts).
+bool unit(const float* v) {
+  return std::abs(std::sqrt(dot_double(v, v)) - 1) <= 0x1p-22;
+}
+
+#if SHADEPROOF_HAVE_FAST
+double fixed(fast::hooks::Formula f, bool accurate) {
+  const auto& info = fast::hooks::formulas().at(static_cast<std::size_t>(f));
+  return accurate ? info.max_ulp_accurate : info.max_ulp_fast;
+}
+
+// (1 − δ)ⁿ = max(x, 0)ⁿ with x = a·b for unit a, b (PowOneMinus through Phong or Blinn):
+// the comment's 3 + 2|n·ln x| ulp, plus the condition of xⁿ in the float inputs,
+// κ = 2n·Σ|aᵢbᵢ|/x (a relative change u of every component moves x by 2u·Σ|aᵢbᵢ|, xⁿ by n
+// times that relative): the float "unit" vectors are unit only to 2⁻²³, and the accurate
+// mode's δ = |a − b|²/2 is 1 − a·b only for exactly unit vectors.
+double power_bound(const float* in, const float* p, bool) {
+  if (!finite(in, 6) || !unit(in) || !unit(in + 3) || !(p[0] > 0)) return kOutside;
+  const double x = dot_double(in, in + 3);
+  if (x <= 0) return 0.5;  // max(x, 0)ⁿ = 0 exactly
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += std::abs(double(in[k]) * double(in[3 + k]));
+  const double n = p[0];
+  return 3 + 2 * std::abs(n * std::log(x)) + 2 * n * s / x;
+}
+#endif
+
+}  // namespace
+
+// The contract of formula `name` (as the catalogue lays out its inputs), or none.
+Contract contract_for(const std::string& name) {
+  Contract c;
+#if SHADEPROOF_HAVE_FAST
+  using F = fast::hooks::Formula;
+  if (name == "normalize") {
+    // Accurate: any finite v with a normal largest component; fast: 2⁻⁶³ < |v| < 2⁶³.
+    // Per component, in ulp of that component's exact value.
+    c.bound = [](const float* v, const float*, bool accurate) {
+      if (!finite(v, 3)) return kOutside;
+      const double m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+      const double len = std::sqrt(dot_double(v, v));
+      if (accurate ? m < 0x1p-126 : !(len > 0x1p-63 && len < 0x1p63)) return kOutside;
+      return fixed(F::normalize, accurate);
+    };
+  } else if (name == "reflect") {  // N, V unit: ≤ 2 ulp of |R_v| = 1 per component
+    c.absolute = true;
+    c.bound = [](const float* in, const float*, bool accurate) {
+      if (!finite(in, 6) || !unit(in) || !unit(in + 3)) return kOutside;
+      return fixed(F::reflect_view, accurate);
+    };
+  } else if (name == "refract_T") {  // ≤ 4 ulp of 1 per component, times κ near TIR
+    c.absolute = true;
+    c.kappa = "κ = (|c| + 1 − c²)/(η²|1 − (1 − c²)/η²|), c = N·L (refraction_condition)";
+    c.bound = [](const float* in, const float* p, bool accurate) {
+      if (!finite(in, 6) || !unit(in) || !unit(in + 3) || !(p[0] > 0)) return kOutside;
+      const double cc = dot_double(in, in + 3);
+      const double eta2 = double(p[0]) * double(p[0]);
+      const double r = 1 - (1 - cc * cc) / eta2;
+      const double kappa = std::max(1.0, (std::abs(cc) + std::abs(1 - cc * cc)) / (eta2 * std::abs(r)));
+      return fixed(F::refract_view, accurate) * kappa;
+    };
+  } else if (name == "phong_specular" || name == "blinn_specular") {
+    c.kappa = "κ = 2n·Σ|aᵢbᵢ|/(a·b) of the power in its float inputs";
+    c.bound = power_bound;
+  } else if (name.rfind("attenuation_", 0) == 0) {
+    // d > 0, k ≥ 0 not all 0; and (fast reciprocal) 0 < k0 + k1·d + k2·d² < 2¹²⁶, so that
+    // neither the polynomial overflows nor its reciprocal leaves the normal floats.
+    const bool square = name == "attenuation_inverse_square";
+    c.bound = [square](const float* in, const float* p, bool accurate) {
+      const double d = in[0];
+      if (!std::isfinite(d) || !(d > 0)) return kOutside;
+      const double k0 = square ? 0 : p[0], k1 = square ? 0 : p[1], k2 = square ? 1 : p[2];
+      const double poly = k0 + k1 * d + k2 * d * d;
+      if (!(poly > 0x1p-126 && poly < 0x1p126)) return kOutside;
+      return fixed(F::attenuation, accurate);
+    };
+  } else if (name == "beckmann_D") {
+    // Accurate: ≤ 4 + 2·tan²α/m² ulp for 0 < N·H ≤ 1, m in (0, 1]; the fast mode (the
+    // direct form) states no bound.
+    c.bound = [](const float* in, const float* p, bool accurate) {
+      const double c0 = in[0], m = p[0];
+      if (!accurate || !(c0 > 0 && c0 <= 1) || !(m > 0 && m <= 1)) return kOutside;
+      const double tan2 = (1 - c0 * c0) / (c0 * c0);
+      return 4 + 2 * tan2 / (m * m);
+    };
+  } else if (name == "ggx_D") {  // 0 < N·H ≤ 1, α in (0, 1]
+    c.bound = [](const float* in, const float* p, bool accurate) {
+      if (!(in[0] > 0 && in[0] <= 1) || !(p[0] > 0 && p[0] <= 1)) return kOutside;
+      return fixed(F::ggx_d, accurate);
+    };
+  } else if (name == "cook_torrance_G") {  // cosines in [0, 1], V·H > 0
+    c.bound = [](const float* in, const float*, bool accurate) {
+      for (int k = 0; k < 4; ++k)
+        if (!(in[k] >= 0 && in[k] <= 1)) return kOutside;
+      if (!(in[3] > 0)) return kOutside;
+      return fixed(F::cook_torrance_g, accurate);
+    };
+  } else if (name == "fresnel_schlick") {  // c, F0 in [0, 1]
+    c.bound = [](const float* in, const float* p, bool accurate) {
+      if (!(in[0] >= 0 && in[0] <= 1) || !(p[0] >= 0 && p[0] <= 1)) return kOutside;
+      return fixed(F::fresnel_schlick, accurate);
+    };
+  } else if (name == "fresnel_exact") {
+    // c in [0, 1], η ≥ 1, away from c = 0 (here c ≥ 2⁻¹⁰); times κ as η → 1.
+    c.kappa = "κ = 2η²(g + c)/(g|η² − 1|), g = √(η² − 1 + c²) (fresnel_condition)";
+    c.bound = [](const float* in, const float* p, bool accurate) {
+      const double cc = in[0], eta = p[0];
+      if (!(cc >= 0x1p-10 && cc <= 1) || !(eta >= 1)) return kOutside;
+      const double e2m1 = (eta - 1) * (eta + 1);
+      const double g = std::sqrt(e2m1 + cc * cc);
+      const double kappa = std::max(1.0, 2 * eta * eta * (g + cc) / (g * std::abs(e2m1)));
+      return fixed(F::fresnel_exact, accurate) * kappa;
+    };
+  }
+#else
+  (void)name;
+#endif
+  return c;
+}
+
+}  // namespace shadeproof::formulas_report::detail
