@@ -169,6 +169,10 @@ void prepare_frame(const model::Scene& scene, Mode mode, Frame& f) {
     if (scene.objects[i].kind == model::ObjectKind::sphere)
       throw model::NotExpressible(scene.path + ": /objects/" + std::to_string(i) +
                                   ": the fast rasterizer cannot draw an analytic sphere");
+  for (const model::Material& m : scene.materials)
+    if (m.texture.kind != model::TextureKind::none)
+      throw model::NotExpressible(scene.path + ": material '" + m.name +
+                                  "': the fast rasterizer has no checker texture");
   const auto& cam = scene.camera;
   f.width = cam.width;
   f.height = cam.height;

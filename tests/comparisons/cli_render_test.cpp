@@ -110,6 +110,28 @@ TEST(CliRender, RasterOnlyBackendsRefuseAnalyticSpheresWithExitFour) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// A checker texture (raster-expressible otherwise): the fast path refuses it, naming the term.
+TEST(CliRender, FastRefusesACheckerTextureWithExitFour) {
+  const fs::path dir = fresh_dir("fast_checker");
+  const fs::path scene = dir / "checker.json";
+  std::ofstream(scene) << R"({
+    "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 45,
+               "width": 32, "height": 32},
+    "materials": {"floor": {"diffuse": [0.8, 0.8, 0.8],
+                            "texture": {"type": "checker", "colors": [[1, 1, 1], [0, 0, 0]]}}},
+    "objects": [{"shape": {"type": "cube"}, "material": "floor"}]
+  })";
+  const CliRun fast = shadeproof_render("--backend fast " + quoted(scene) + " -o " +
+                                        quoted(dir / "f.exr"));
+  EXPECT_EQ(fast.exit_code, 4) << fast.output;
+  EXPECT_NE(fast.output.find("material 'floor'"), std::string::npos) << fast.output;
+  EXPECT_NE(fast.output.find("checker texture"), std::string::npos) << fast.output;
+  EXPECT_FALSE(fs::exists(dir / "f.exr"));
+  // The reference draws it.
+  const CliRun reference = shadeproof_render(quoted(scene) + " -o " + quoted(dir / "r.exr"));
+  EXPECT_EQ(reference.exit_code, 0) << reference.output;
+}
+
 TEST(CliRender, MissingPovrayIsUnavailableNotAPass) {
   const fs::path dir = fresh_dir("povray_missing");
   const CliRun run = shadeproof_render(
