@@ -6,7 +6,8 @@ add_executable(render_tests
   raycast_test.cpp
   determinism_test.cpp
   interpolation_test.cpp
-  bvh_test.cpp)
+  bvh_test.cpp
+  texture_test.cpp)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/reference/render/src)
 target_link_libraries(render_tests PRIVATE
   shadeproof::reference shadeproof::formulas shadeproof::warnings shadeproof::opt_reference

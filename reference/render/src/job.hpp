@@ -25,6 +25,7 @@ struct JobCounts {
   int precision_bits = 0;  // actual significand bits of the scalar
   std::uint64_t triangles = 0, zero_area = 0, culled = 0, clipped = 0, dropped = 0;
   std::uint64_t covered = 0, nonfinite = 0;
+  std::uint64_t texture_boundary = 0;  // pixels shaded with a texture point near a cell boundary
 };
 
 // Renders `scene` at the scalar S (instantiated for float, double, long double, float128 and

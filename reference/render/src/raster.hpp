@@ -92,6 +92,7 @@ void render_raster(const SceneS<S>& sc, const Job& job, model::Image& image, Job
           bins[static_cast<std::size_t>(ty * tiles_x + tx)].push_back(&t);
 
   std::vector<StoreCounts> tile_counts(bins.size());
+  std::vector<std::uint64_t> tile_boundary(bins.size(), 0);
   run_parallel(bins.size(), job.threads, job.progress, mid, job.progress_to, [&](std::size_t tile) {
     const TaskPrecision<S> precision(job.bits);
     const int px0 = static_cast<int>(tile % static_cast<std::size_t>(tiles_x)) * kTileSize;
@@ -130,7 +131,17 @@ void render_raster(const SceneS<S>& sc, const Job& job, model::Image& image, Job
             screen_barycentrics<S>(EdgeSetup(t->v).at(pixel_centre(x, y)), t->area);
         const model::Object& obj = scene.objects[t->object];
         const std::array<S, 3> c = original_barycentrics(*t, b, obj.interpolation);
-        const ShadedPoint<S> p = shader.triangle(t->object, t->local, c, Sight<S>{});
+        Sight<S> sight;
+        std::array<S, 3> perspective_c;
+        if (obj.interpolation == model::Interpolation::screen &&
+            sc.materials[static_cast<std::size_t>(obj.material)].texture.kind !=
+                model::TextureKind::none) {
+          perspective_c = original_barycentrics(*t, b, model::Interpolation::perspective);
+          sight.texture_c = &perspective_c;
+        }
+        const std::uint64_t before = shader.texture_near_boundary();
+        const ShadedPoint<S> p = shader.triangle(t->object, t->local, c, sight);
+        if (shader.texture_near_boundary() != before) ++tile_boundary[tile];
         store_pixel(image, image.index(x, y), p.color, depth[i], t->id, tile_counts[tile]);
       }
   });
@@ -138,6 +149,7 @@ void render_raster(const SceneS<S>& sc, const Job& job, model::Image& image, Job
     counts.covered += c.covered;
     counts.nonfinite += c.nonfinite;
   }
+  for (const std::uint64_t b : tile_boundary) counts.texture_boundary += b;
 }
 
 }  // namespace shadeproof::reference

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "camera.hpp"
+#include "texture.hpp"
 #include "world.hpp"
 
 #include "shadeproof/formulas/illumination.hpp"
@@ -28,6 +29,7 @@ struct MaterialS {
   formulas::MaterialTerms<S> terms;
   S reflect, refract, ior;
   bool has_reflect = false, has_refract = false;
+  TextureS<S> texture;  // kind none: `terms` as they are
 };
 
 template <class S>
@@ -60,6 +62,7 @@ MaterialS<S> make_material(const model::Material& m) {
   out.ior = from_double<S>(m.ior);
   out.has_reflect = m.reflect != 0.0;
   out.has_refract = m.refract != 0.0;
+  out.texture = make_texture<S>(m.texture);
   return out;
 }
 

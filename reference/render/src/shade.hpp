@@ -49,11 +49,13 @@ std::span<const formulas::LightAtPoint<S>> lights_at(const SceneS<S>& sc, const 
   return {scratch.data(), scratch.size()};
 }
 
-// E + Ka⊗Ia + Σᵢ f_att(dᵢ)·{…}: the direct part of the lighting equation at P.
+// E + Ka⊗Ia + Σᵢ f_att(dᵢ)·{…}: the direct part of the lighting equation at P, with the
+// material's terms at P (textured_terms when it has a texture).
 template <class S>
-Vec3<S> direct_at(const SceneS<S>& sc, const MaterialS<S>& m, const Vec3<S>& P, const Vec3<S>& N,
-                  const Vec3<S>& V, std::vector<formulas::LightAtPoint<S>>& scratch) {
-  return formulas::direct_illumination(m.terms, sc.Ia_global, N, V, lights_at(sc, P, scratch));
+Vec3<S> direct_at(const SceneS<S>& sc, const formulas::MaterialTerms<S>& terms, const Vec3<S>& P,
+                  const Vec3<S>& N, const Vec3<S>& V,
+                  std::vector<formulas::LightAtPoint<S>>& scratch) {
+  return formulas::direct_illumination(terms, sc.Ia_global, N, V, lights_at(sc, P, scratch));
 }
 
 // R_v = 2(N·V)N − V, the mirrored view vector.
@@ -87,7 +89,8 @@ Vec3<S> environment_terms(const SceneS<S>& sc, const MaterialS<S>& m, const Vec3
 template <class S>
 Vec3<S> lit_at(const SceneS<S>& sc, const MaterialS<S>& m, const Vec3<S>& P, const Vec3<S>& N,
                const Vec3<S>& V, std::vector<formulas::LightAtPoint<S>>& scratch) {
-  Vec3<S> I = direct_at(sc, m, P, N, V, scratch);
+  bool near_boundary = false;
+  Vec3<S> I = direct_at(sc, textured_terms(m.terms, m.texture, P, near_boundary), P, N, V, scratch);
   I += environment_terms(sc, m, N, V);
   return I;
 }

@@ -28,12 +28,19 @@ struct Sight {
   std::optional<Vec3<S>> ray;
   bool secondary = false;
   bool environment = true;  // false when tracing replaces the environment terms
+  // Raster with screen interpolation: the pixel's perspective-correct barycentrics, where a
+  // texture is evaluated (the surface point the pixel sees; lighting uses the screen ones).
+  const std::array<S, 3>* texture_c = nullptr;
 };
 
 template <class S>
 class SurfaceShader {
  public:
   explicit SurfaceShader(const SceneS<S>& sc) : sc_(sc) {}
+
+  // Texture evaluations so far whose point lay within kCheckerAmbiguity of a checker cell
+  // boundary (another renderer may pick the other cell there).
+  std::uint64_t texture_near_boundary() const { return near_boundary_; }
 
   // Triangle `local` of object `object` at the original triangle's barycentrics c.
   ShadedPoint<S> triangle(std::size_t object, std::size_t local, const std::array<S, 3>& c,
@@ -93,7 +100,14 @@ class SurfaceShader {
       case model::Shading::phong: {
         const Vec3<S> V = view_at(out.P, sight);
         out.N = facing(interpolated_normal(w, tri, local, c), V, sight);
-        out.color = lit(m, out.P, out.N, V, sight);
+        if (sight.texture_c != nullptr) {
+          const std::array<S, 3>& t = *sight.texture_c;
+          const Vec3<S> textured = formulas::barycentric_affine(
+              t[0], t[1], t[2], w.positions[tri[0]], w.positions[tri[1]], w.positions[tri[2]]);
+          out.color = lit(m, out.P, out.N, V, sight, &textured);
+        } else {
+          out.color = lit(m, out.P, out.N, V, sight);
+        }
         break;
       }
     }
@@ -158,14 +172,24 @@ class SurfaceShader {
                                   w.normals[tri[2]]);
   }
 
+  // The lighting equation at P; a texture is evaluated at `texture_at` (default P).
   Vec3<S> lit(const MaterialS<S>& m, const Vec3<S>& P, const Vec3<S>& N, const Vec3<S>& V,
-              const Sight<S>& sight) {
-    Vec3<S> I = direct_at(sc_, m, P, N, V, scratch_);
+              const Sight<S>& sight, const Vec3<S>* texture_at = nullptr) {
+    Vec3<S> I;
+    if (m.texture.kind == model::TextureKind::none) {
+      I = direct_at(sc_, m.terms, P, N, V, scratch_);
+    } else {
+      bool near_boundary = false;
+      const Vec3<S>& Pt = texture_at != nullptr ? *texture_at : P;
+      I = direct_at(sc_, textured_terms(m.terms, m.texture, Pt, near_boundary), P, N, V, scratch_);
+      if (near_boundary) ++near_boundary_;
+    }
     if (sight.environment) I += environment_terms(sc_, m, N, V);
     return I;
   }
 
   const SceneS<S>& sc_;
+  std::uint64_t near_boundary_ = 0;
   std::vector<formulas::LightAtPoint<S>> scratch_;
   std::vector<Corners> cache_;
 };

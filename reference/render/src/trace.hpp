@@ -11,6 +11,8 @@ class Tracer {
  public:
   Tracer(const SceneS<S>& sc, const RayScene<S>& rays) : sc_(sc), rays_(rays), shader_(sc) {}
 
+  std::uint64_t texture_near_boundary() const { return shader_.texture_near_boundary(); }
+
   // The shaded hit of a ray; `depth` counts the rays of the path so far (primary = 1).
   ShadedPoint<S> shade_hit(const RayHit<S>& hit, const Vec3<S>& o, const Vec3<S>& d, int depth) {
     Sight<S> sight;
@@ -70,6 +72,7 @@ void render_raycast(const SceneS<S>& sc, const Job& job, model::Image& image, Jo
   constexpr int kRows = 4;  // rows per task
   const std::size_t tasks = static_cast<std::size_t>((H + kRows - 1) / kRows);
   std::vector<StoreCounts> task_counts(tasks);
+  std::vector<std::uint64_t> task_boundary(tasks, 0);
   run_parallel(tasks, job.threads, job.progress, job.progress_from, job.progress_to,
                [&](std::size_t task) {
                  const TaskPrecision<S> precision(job.bits);
@@ -82,7 +85,9 @@ void render_raycast(const SceneS<S>& sc, const Job& job, model::Image& image, Jo
                      const Vec3<S> d = formulas::normalize(primary_direction(sc.camera, x, y));
                      const std::optional<RayHit<S>> hit = rays.nearest(sc.camera.eye, d, {});
                      if (!hit) continue;
+                     const std::uint64_t before = tracer.texture_near_boundary();
                      const ShadedPoint<S> p = tracer.shade_hit(*hit, sc.camera.eye, d, 1);
+                     if (tracer.texture_near_boundary() != before) ++task_boundary[task];
                      // Depth: w = t·(d·forward), the distance along the view direction.
                      const S w = hit->t * formulas::dot(d, sc.camera.forward);
                      store_pixel(image, i, p.color, w, hit->id, task_counts[task]);
@@ -92,6 +97,7 @@ void render_raycast(const SceneS<S>& sc, const Job& job, model::Image& image, Jo
     counts.covered += c.covered;
     counts.nonfinite += c.nonfinite;
   }
+  for (const std::uint64_t b : task_boundary) counts.texture_boundary += b;
 }
 
 }  // namespace shadeproof::reference
