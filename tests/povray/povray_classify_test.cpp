@@ -2,6 +2,7 @@
 // changes (docs/povray.md lists the reasons).
 #include "scene_fixture.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/scene_io.hpp"
 #include "shadeproof/povray/povray_backend.hpp"
 
 #include <gtest/gtest.h>
@@ -96,6 +97,33 @@ const Row kTable[] = {
        s.trace = true;
      },
      "refraction (Snell", Fidelity::exact},
+    {"total internal reflection, weight < 1",
+     [](model::Scene& s) {
+       s.materials[0].refract = 0.5;
+       s.trace = true;
+     },
+     "total internal reflection", Fidelity::approximate},
+    {"total internal reflection, weight 1",
+     [](model::Scene& s) {
+       s.materials[0] = model::Material{};
+       s.materials[0].refract = 1;
+       s.trace = true;
+     },
+     "total internal reflection", Fidelity::exact},
+    {"checker texture",
+     [](model::Scene& s) {
+       s.materials[0].texture.kind = model::TextureKind::checker;
+       s.materials[0].texture.colors = {model::Color{1, 0.5, 0.25}, model::Color{0.1, 0.2, 0.3}};
+       s.materials[0].texture.size = 0.5;
+     },
+     "checker texture", Fidelity::exact},
+    {"checker texture, flat shading",
+     [](model::Scene& s) {
+       s.materials[0].texture.kind = model::TextureKind::checker;
+       s.objects[0].shading = model::Shading::flat;
+     },
+     "texture under flat or Gouraud", Fidelity::not_expressible},
+    {"near plane", [](model::Scene&) {}, "near and far planes", Fidelity::exact},
     {"sky environment for traced rays",
      [](model::Scene& s) {
        s.materials[0].reflect = 0.5;
@@ -135,6 +163,22 @@ TEST(PovrayClassify, Table) {
 TEST(PovrayClassify, BaseSceneIsExactThroughout) {
   for (const auto& t : classify(tiny_scene()))
     EXPECT_EQ(t.fidelity, Fidelity::exact) << t.term << ": " << t.why;
+}
+
+// POV-Ray has no near plane, and neither has the raycast visibility it is compared with: the
+// suite's near_plane scene (geometry crossing near = 2, a quad behind the eye) is compared.
+TEST(PovrayClassify, NearPlaneIsExactAgainstRaycast) {
+  const model::Scene scene =
+      model::load_scene(std::string(SHADEPROOF_SCENES_DIR) + "/near_plane.json");
+  bool planes = false;
+  for (const auto& t : classify(scene)) {
+    EXPECT_NE(t.fidelity, Fidelity::not_expressible) << t.term << ": " << t.why;
+    if (t.term.find("near and far planes") != std::string::npos) {
+      planes = true;
+      EXPECT_EQ(t.fidelity, Fidelity::exact);
+    }
+  }
+  EXPECT_TRUE(planes);
 }
 
 TEST(PovrayClassify, RenderRefusesANotExpressibleTermNamingIt) {

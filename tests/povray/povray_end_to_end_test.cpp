@@ -93,7 +93,7 @@ TEST_P(EndToEnd, PovrayMatchesTheReferenceRaycast) {
 
 INSTANTIATE_TEST_SUITE_P(Suite, EndToEnd,
                          ::testing::Values("analytic_sphere.json", "phong_sphere.json",
-                                           "phong_vs_blinn.json"));
+                                           "phong_vs_blinn.json", "near_plane.json"));
 
 #else
 

@@ -43,10 +43,30 @@ void write_light(std::ostream& out, const detail::PovLight& light) {
   out << "}\n";
 }
 
+std::string rgbt(const model::Vec3& colour, double transmit) {
+  return "rgbt <" + number(colour.x()) + ", " + number(colour.y()) + ", " + number(colour.z()) +
+         ", " + number(transmit) + ">";
+}
+
+void write_pigment(std::ostream& out, const detail::PovFinish& f) {
+  if (!f.checker) {
+    out << "    pigment { " << rgbt(f.pigment, f.transmit) << " }\n";
+    return;
+  }
+  // POV-Ray's checker: floor(q + ε) at q = (P − t)/s, ε = 10⁻¹⁰; t = ε·s makes it
+  // floor(P/s) (PovrayTextureFacts.CheckerIsParityOfFloorsShiftedByEpsilon).
+  const double s = f.checker_size;
+  out << "    pigment {\n      checker "
+      << rgbt(f.checker_colors[0].cwiseProduct(f.pigment), f.transmit) << ", "
+      << rgbt(f.checker_colors[1].cwiseProduct(f.pigment), f.transmit) << "\n      scale "
+      << number(s) << "\n      translate " << vector3(model::Vec3::Constant(1e-10 * s))
+      << "\n    }\n";
+}
+
 void write_texture(std::ostream& out, const detail::PovFinish& f) {
-  out << "  texture {\n    pigment { rgbt <" << number(f.pigment.x()) << ", "
-      << number(f.pigment.y()) << ", " << number(f.pigment.z()) << ", " << number(f.transmit)
-      << "> }\n    finish {\n      ambient rgb " << vector3(f.ambient) << "\n      emission rgb "
+  out << "  texture {\n";
+  write_pigment(out, f);
+  out << "    finish {\n      ambient rgb " << vector3(f.ambient) << "\n      emission rgb "
       << vector3(f.emission) << "\n      diffuse " << number(f.diffuse)
       << "\n      brilliance 1\n      crand 0\n      phong " << number(f.phong)
       << "\n      phong_size " << number(f.phong_size) << "\n      specular "

@@ -72,6 +72,18 @@ void map_materials(const model::Scene& scene, Mapping& mapping) {
     }
     if (!mat.diffuse.isZero(0.0)) term("diffuse Kd⊗Id·max(N·L,0)", Fidelity::exact,
                                        "diffuse max(Kd) with pigment Kd/max(Kd), brilliance 1");
+    // The checker selects the pigment, which POV-Ray multiplies into ambient, diffuse and
+    // emission (PovrayTextureFacts.CheckerColourMultipliesAmbientDiffuseEmissionNotHighlights):
+    // pigments c0⊗p and c1⊗p with the finish of p give c⊗Ka, c⊗Kd, c⊗E as ours.
+    if (mat.texture.kind == model::TextureKind::checker) {
+      fin.checker = true;
+      fin.checker_colors = mat.texture.colors;
+      fin.checker_size = mat.texture.size;
+      term("checker texture (c⊗Ka, c⊗Kd, c⊗E)", Fidelity::exact,
+           "pigment checker c0⊗p, c1⊗p, scale s, translate 1e-10·s (POV-Ray's floor(q + 1e-10) "
+           "becomes floor(P/s)); a point within ~1e-9 relative of a cell edge may take either "
+           "colour (the reference counts such pixels)");
+    }
 
     // Transmission scales ambient, diffuse and emission by (1 − t): divide them by it.
     const bool traced = scene.trace;
@@ -85,8 +97,18 @@ void map_materials(const model::Scene& scene, Mapping& mapping) {
         term("refraction with local terms", Fidelity::not_expressible,
              "transmit ≥ 1 leaves POV-Ray no (1 − transmit) for ambient, diffuse, emission");
       } else {
-        term("refraction (Snell, TIR → reflection)", Fidelity::exact,
+        term("refraction (Snell)", Fidelity::exact,
              "transmit = weight, interior ior; local terms ÷ (1 − transmit)");
+        // PovrayTirFacts.TotalInternalReflectionIsWeightedOneNotTheTransmit.
+        if (mat.refract == 1) {
+          term("total internal reflection", Fidelity::exact,
+               "the reflected ray replaces the refracted one with weight 1 in both");
+        } else {
+          term("total internal reflection", Fidelity::approximate,
+               "POV-Ray weighs the totally reflected ray 1, ours by the refract weight: equal "
+               "wherever no ray reflects totally (a ray refracted into a lone sphere never "
+               "does); refract 1 is exact");
+        }
         keep = std::max(1.0 - mat.refract, 0.0);
       }
       fin.transmit = mat.refract;

@@ -41,6 +41,12 @@ void map_objects(const model::Scene& scene, Mapping& mapping) {
     }
     const auto m = static_cast<std::size_t>(object.material);
     const bool lit = material_lit(scene, m);
+    if (object.shading != model::Shading::phong &&
+        scene.materials[m].texture.kind != model::TextureKind::none) {
+      term("texture under flat or Gouraud shading", Fidelity::not_expressible,
+           "our texture is evaluated where the lighting is (p0, or the vertices); POV-Ray "
+           "evaluates the pigment at every visible point");
+    }
     switch (object.shading) {
       case model::Shading::flat:
         if (lit && (lit_by_point_light(scene) || material_specular(scene.materials[m]))) {

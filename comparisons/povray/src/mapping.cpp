@@ -100,6 +100,9 @@ Mapping map_scene(const model::Scene& scene) {
   mapping.terms.push_back({"camera (pixel-centre rays)", Fidelity::exact,
                            "right <−W/H,0,0>, up <0,1,0>, direction <0,0,1/(2·tan(fov_y/2))>, "
                            "sky up, look_at target: the same ray per pixel centre"});
+  mapping.terms.push_back({"near and far planes", Fidelity::exact,
+                           "POV-Ray has none; nor has the reference's raycast visibility, the "
+                           "one POV-Ray is compared with (geometry crossing them is seen alike)"});
   if (!scene.two_sided) {
     mapping.terms.push_back({"one-sided lighting", Fidelity::approximate,
                              "POV-Ray turns every normal toward the ray: equal wherever the "
@@ -127,7 +130,12 @@ double value_bound(const model::Scene& scene) {
     if (!material_used(scene, m)) continue;
     const auto& mat = scene.materials[m];
     const bool cook = mat.specular_model == model::SpecularModel::cook_torrance;
-    double sum = (mat.emission + mat.ambient.cwiseProduct(ambient)).maxCoeff();
+    // A texture's colour c multiplies E, Ka and Kd: at most by its largest component.
+    const double tex = mat.texture.kind == model::TextureKind::none
+                           ? 1.0
+                           : std::max(mat.texture.colors[0].maxCoeff(),
+                                      mat.texture.colors[1].maxCoeff());
+    double sum = tex * (mat.emission + mat.ambient.cwiseProduct(ambient)).maxCoeff();
     for (const auto& light : scene.lights) {
       const auto& att = light.attenuation;
       double f = 1;  // max of f_att over d ≥ 0
@@ -137,7 +145,7 @@ double value_bound(const model::Scene& scene) {
         if (att.clamp) f = std::min(f, 1.0);
       }
       const double spec = material_specular(mat) ? (cook ? inf : 1.0) : 0.0;
-      const double lit = mat.diffuse.cwiseProduct(light.diffuse).maxCoeff() +
+      const double lit = tex * mat.diffuse.cwiseProduct(light.diffuse).maxCoeff() +
                          spec * mat.specular.cwiseProduct(light.specular).maxCoeff();
       if (lit > 0) sum += f * lit;
     }

@@ -6,6 +6,7 @@
 #include "shadeproof/model/scene.hpp"
 #include "shadeproof/povray/povray_backend.hpp"
 
+#include <array>
 #include <vector>
 
 namespace shadeproof::povray::detail {
@@ -24,8 +25,16 @@ struct PovLight {
 };
 
 // texture { pigment { rgbt <pigment, transmit> } finish { … } } [interior { ior }]
+// With a checker texture the pigment is
+//   checker rgbt <c0⊗pigment, transmit>, rgbt <c1⊗pigment, transmit>
+//   scale s translate <ε·s, ε·s, ε·s>,  ε = 10⁻¹⁰
+// (POV-Ray's checker takes floor(q + ε) at q = (P − t)/s, so t = ε·s gives floor(P/s) up to
+// the rounding of q, PovrayTextureFacts.CheckerIsParityOfFloorsShiftedByEpsilon).
 struct PovFinish {
   Color pigment{1, 1, 1};
+  bool checker = false;
+  std::array<Color, 2> checker_colors{Color{1, 1, 1}, Color{1, 1, 1}};  // c0, c1
+  double checker_size = 1;
   double transmit = 0;
   Color ambient{0, 0, 0};   // finish ambient (colour); POV multiplies it by pigment and ambient_light
   double diffuse = 0;       // with brilliance 1
