@@ -158,23 +158,36 @@ class TriangleBuilder {
     int order[3] = {0, 1, 2};
     if (area > 0) std::swap(order[1], order[2]);  // orient so that A < 0
 
-    Triangle out{};
+    std::int32_t oX[3], oY[3];
     for (int i = 0; i < 3; ++i) {
-      out.X[i] = static_cast<std::int32_t>(X[order[i]]);
-      out.Y[i] = static_cast<std::int32_t>(Y[order[i]]);
+      oX[i] = static_cast<std::int32_t>(X[order[i]]);
+      oY[i] = static_cast<std::int32_t>(Y[order[i]]);
     }
-    const auto [min_x, max_x] = std::minmax({out.X[0], out.X[1], out.X[2]});
-    const auto [min_y, max_y] = std::minmax({out.Y[0], out.Y[1], out.Y[2]});
-    out.x0 = static_cast<std::int32_t>(std::max<std::int64_t>(first_pixel(min_x), 0));
-    out.y0 = static_cast<std::int32_t>(std::max<std::int64_t>(first_pixel(min_y), 0));
-    out.x1 = static_cast<std::int32_t>(std::min<std::int64_t>(last_pixel(max_x), f_.width - 1));
-    out.y1 = static_cast<std::int32_t>(std::min<std::int64_t>(last_pixel(max_y), f_.height - 1));
-    if (out.x0 > out.x1 || out.y0 > out.y1) return 0;  // no pixel centre inside the box
+    const auto [min_x, max_x] = std::minmax({oX[0], oX[1], oX[2]});
+    const auto [min_y, max_y] = std::minmax({oY[0], oY[1], oY[2]});
+    const auto x0 = static_cast<std::int32_t>(std::max<std::int64_t>(first_pixel(min_x), 0));
+    const auto y0 = static_cast<std::int32_t>(std::max<std::int64_t>(first_pixel(min_y), 0));
+    const auto x1 =
+        static_cast<std::int32_t>(std::min<std::int64_t>(last_pixel(max_x), f_.width - 1));
+    const auto y1 =
+        static_cast<std::int32_t>(std::min<std::int64_t>(last_pixel(max_y), f_.height - 1));
+    if (x0 > x1 || y0 > y1) return 0;  // no pixel centre inside the box
     if (result == nullptr) return 1;  // counting pass
+
+    // Written in place, field by field (a zeroed temporary costs more than the rest).
+    Triangle& out = *result;
+    for (int i = 0; i < 3; ++i) {
+      out.X[i] = oX[i];
+      out.Y[i] = oY[i];
+    }
+    out.x0 = x0;
+    out.y0 = y0;
+    out.x1 = x1;
+    out.y1 = y1;
     out.id = draw.first_id + t;
     out.draw = draw_index_;
-
     // Top-left: (dY == 0 and dX < 0) or dY > 0 for edge e = (i → j).
+    out.top_left = 0;
     for (int e = 0; e < 3; ++e) {
       const int i = e, j = (e + 1) % 3;
       const std::int64_t dX = out.X[j] - out.X[i], dY = out.Y[j] - out.Y[i];
@@ -189,7 +202,6 @@ class TriangleBuilder {
     }
     out.attr = static_cast<std::uint32_t>(attr - f_.attributes.data());
     attr = write_attributes(t, ov, attr);
-    *result = out;
     return 1;
   }
 
