@@ -23,7 +23,26 @@ struct FormulasArgs {
   formulas_report::Options options;
   bool no_timing = false;
   bool no_plots = false;
+  bool contracts = false;
 };
+
+// --contracts: every stated contract of the fast path on every target, one line per
+// formula × set × mode × target; exit 1 when one does not hold.
+int check_contracts(const formulas_report::Options& options) {
+  bool held = true;
+  std::cout << "target\tmode\tformula\tinput set\tchecked\toutside\tmax error/bound\t"
+               "error at worst\tbound there\tworst input\n";
+  for (const std::string& target : formulas_report::fast_targets())
+    for (const formulas_report::ContractCheck& c : formulas_report::check_contracts(options, target)) {
+      held = held && c.max_ratio <= 1;
+      std::string input;
+      for (const std::string& x : c.worst_input) input += (input.empty() ? "" : " ") + x;
+      std::cout << c.target << "\t" << c.mode << "\t" << c.formula << "\t" << c.input_set << "\t"
+                << c.checked << "\t" << c.outside << "\t" << c.max_ratio << "\t"
+                << c.error_at_worst << "\t" << c.bound_at_worst << "\t" << input << "\n";
+    }
+  return static_cast<int>(held ? model::kExitOk : model::kExitFail);
+}
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   if (path.has_parent_path()) {
@@ -42,6 +61,7 @@ int run(const FormulasArgs& args) {
   for (const std::string& name : options.only)
     if (std::find(known.begin(), known.end(), name) == known.end())
       throw model::InputError("--only", name, "no such formula");
+  if (args.contracts) return check_contracts(options);
   const formulas_report::Report report = formulas_report::run(options);
   const std::string json = formulas_report::to_json(report).dump(1) + "\n";
   if (!args.json.empty()) write_file(args.json, json);
@@ -71,6 +91,9 @@ Runner setup(CLI::App& app) {
   command->add_option("--seed", args->options.seed, "Seed of every input set's stream");
   command->add_option("--only", args->options.only, "Only these formulas (by name)");
   command->add_flag("--no-timing", args->no_timing, "Skip the ns/eval column (fully deterministic output)");
+  command->add_flag("--contracts", args->contracts,
+                    "Check the fast path's stated contracts on every target instead (a table on "
+                    "standard output; exit 1 when one does not hold)");
   command->add_flag("--no-plots", args->no_plots,
                     "With --out: skip the plots (reports/tools/plot_formulas.py, matplotlib)");
   return [args] { return run(*args); };

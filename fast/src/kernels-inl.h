@@ -260,7 +260,11 @@ HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, float n) {
 
 // Phong's specular factor max(R·V, 0)ⁿ. Accurate: from δ = 1 − R·V = |R − V|²/2 (exact
 // identity for unit R, V; no cancellation near the highlight, where a 1-ulp error in R·V
-// becomes ~n ulp); fast: from R·V. n = 0 gives 1 (0⁰ = 1). R, V unit.
+// becomes ~n ulp); fast: from R·V. n = 0 gives 1 (0⁰ = 1). R, V unit (to 2⁻²² as floats),
+// x = R·V > 0, u = 2⁻²⁴: ≤ 3 + 2|n·ln x| + (exp(n·Δδ/(x − Δδ)) − 1)/u ulp, Δδ the error
+// of δ, which the power amplifies by ~n/x. Accurate: Δδ ≤ 4uδ + |‖R‖² + ‖V‖² − 2|/2 (the
+// identity is exact only for exactly unit vectors: float ones carry ~n ulp here as well);
+// fast: Δδ ≤ 6u‖R‖‖V‖ + u. As x → 0 (δ → 1) both grow as 1/x: 1 − δ cancels.
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, float n) {
   if (n == 0.0f) return hn::Set(d, 1.0f);
@@ -275,7 +279,7 @@ HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, float n) {
 }
 
 // Blinn's specular factor max(N·H, 0)ⁿ, with 1 − N·H = |N − H|²/2 in accurate mode (as in
-// PhongSpecular). N, H unit; n = 0 gives 1.
+// PhongSpecular, and with its bound, x = N·H). N, H unit; n = 0 gives 1.
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> BlinnSpecular(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH, float n) {
   if (n == 0.0f) return hn::Set(d, 1.0f);
@@ -303,8 +307,10 @@ HWY_INLINE VF<D> SinSquared(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH) {
 
 // Beckmann's distribution D = exp(−tan²α/m²)/(π m² cos⁴α), cos α = N·H, m the roughness in
 // (0, 1]. Accurate: in the log domain, exp(−tan²α/m² − 4 ln cos α)/(π m²), which stays
-// finite as cos α → 0 (the direct form is 0·∞ there): ≤ 4 + 2·tan²α/m² ulp. Fast: the direct
-// form. cos α ≤ 0 gives 0.
+// finite as cos α → 0 (the direct form is 0·∞ there): ≤ 4 + 5·tan²α/m² ulp (the exponent's
+// absolute error becomes the result's relative error: tan²α carries the roundings of sin²α,
+// cos²α and the quotient, 1/m² two more, the FMA one: ~4.5 u·tan²α/m²; 2.8 u·tan²α/m²
+// measured at tan²α/m² = 82). Fast: the direct form. cos α ≤ 0 gives 0.
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> BeckmannD(D d, VF<D> NoH, VF<D> sin2, float m) {
   const VF<D> zero = hn::Zero(d);
@@ -348,7 +354,9 @@ HWY_INLINE VF<D> CookTorranceG(D d, VF<D> NoH, VF<D> NoV, VF<D> NoL, VF<D> VoH) 
 }
 
 // Schlick's Fresnel approximation F0 + (1 − F0)(1 − c)⁵, c = V·H in [0, 1], F0 in [0, 1]:
-// ≤ 3 ulp (1 − c is exact for c ≥ ½).
+// ≤ 3 ulp for c ≥ ½ (1 − c is exact there); ≤ 10 ulp for c < ½, where the rounding of
+// 1 − c enters the fifth power (nine roundings' worth of relative error in (1 − c)⁵;
+// 5.6 ulp measured over 20000 seeded points of the formula report's catalogue).
 template <class D>
 HWY_INLINE VF<D> FresnelSchlick(D d, VF<D> c, float f0) {
   const VF<D> m = hn::Sub(hn::Set(d, 1.0f), c);
@@ -373,7 +381,12 @@ HWY_INLINE VF<D> FresnelExact(D d, VF<D> c, float eta) {
 
 // Distance attenuation f_att(d) = min(1/(k0 + k1·d + k2·d²), max): the polynomial by Horner
 // with FMAs, `max` 1 for the lecture's clamped form and +∞ otherwise (1/d² is k = (0, 0, 1)).
-// d > 0, k ≥ 0 not all 0: ≤ 2.5 ulp (accurate), ≤ 3.5 ulp (fast).
+// d > 0, k ≥ 0 not all 0, and 2⁻¹²⁶ < k0 + k1·d + k2·d² < 2¹²⁶ (Reciprocal's domain): ≤ 2.5
+// ulp (accurate), ≤ 3.5 ulp (fast). Outside it, on the SIMD targets, the fast mode's Newton
+// step gives −∞ where the polynomial is below 2⁻¹²⁶ (1/d² at d < 2⁻⁶³: the estimate is +∞,
+// ∞·(2 − x·∞) = −∞; the exact value is +∞ in float) and `max` (+∞, or 1 clamped) where it
+// overflows (d² = ∞: the estimate 0, 0·(2 − ∞·0) = NaN, and Min(NaN, max) = max; the exact
+// value is ~0).
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> Attenuation(D d, VF<D> dist, float k0, float k1, float k2, float max) {
   const VF<D> poly = hn::MulAdd(hn::MulAdd(hn::Set(d, k2), dist, hn::Set(d, k1)), dist,

@@ -85,6 +85,9 @@ HWY_EXPORT(EvaluateFormula);
 
 namespace hooks {
 
+// The bounds of kernels-inl.h's comments. fresnel_schlick: 3 ulp for c ≥ ½ (10 below, where
+// 1 − c rounds); the input-dependent ones (−1) are restated by the formula report's
+// contracts (comparisons/formulas/src/contracts.cpp) and asserted over its catalogue.
 const std::vector<FormulaInfo>& formulas() {
   static const std::vector<FormulaInfo> table = {
       {Formula::reciprocal_sqrt, "reciprocal_sqrt", 1, 1, 0, 1, 2},

@@ -29,19 +29,27 @@ double fixed(fast::hooks::Formula f, bool accurate) {
   return accurate ? info.max_ulp_accurate : info.max_ulp_fast;
 }
 
-// (1 − δ)ⁿ = max(x, 0)ⁿ with x = a·b for unit a, b (PowOneMinus through Phong or Blinn):
-// the comment's 3 + 2|n·ln x| ulp, plus the condition of xⁿ in the float inputs,
-// κ = 2n·Σ|aᵢbᵢ|/x (a relative change u of every component moves x by 2u·Σ|aᵢbᵢ|, xⁿ by n
-// times that relative): the float "unit" vectors are unit only to 2⁻²³, and the accurate
-// mode's δ = |a − b|²/2 is 1 − a·b only for exactly unit vectors.
-double power_bound(const float* in, const float* p, bool) {
+// max(x, 0)ⁿ, x = a·b of nearly unit float vectors (PhongSpecular, BlinnSpecular), in ulp
+// (u = 2⁻²⁴ the unit roundoff; a relative error r is at most r/u ulp):
+//   3 + 2|n·ln x|            PowOneMinus given δ exactly (its comment);
+//   + (exp(n·Δδ/(x − Δδ)) − 1)/u   the error Δδ of δ, which (1 − δ)ⁿ amplifies by ~n/x:
+//   accurate  Δδ ≤ 4uδ + |‖a‖² + ‖b‖² − 2|/2   (δ = |a − b|²/2: four roundings, and the
+//             identity δ = 1 − a·b holds only for exactly unit vectors);
+//   fast      Δδ ≤ 6u‖a‖‖b‖ + u               (Dot: 3 ulp of ‖a‖‖b‖, then 1 − a·b rounded).
+double power_bound(const float* in, const float* p, bool accurate) {
   if (!finite(in, 6) || !unit(in) || !unit(in + 3) || !(p[0] > 0)) return kOutside;
   const double x = dot_double(in, in + 3);
-  if (x <= 0) return 0.5;  // max(x, 0)ⁿ = 0 exactly
-  double s = 0;
-  for (int k = 0; k < 3; ++k) s += std::abs(double(in[k]) * double(in[3 + k]));
-  const double n = p[0];
-  return 3 + 2 * std::abs(n * std::log(x)) + 2 * n * s / x;
+  if (x <= 0) return 0.5;  // max(x, 0)ⁿ = 0 exactly, or a denormal of the cancelled dot
+  const double aa = dot_double(in, in), bb = dot_double(in + 3, in + 3);
+  const double u = 0x1p-24, n = p[0];
+  double d = 0;
+  for (int k = 0; k < 3; ++k) d += (double(in[k]) - in[3 + k]) * (double(in[k]) - in[3 + k]);
+  const double delta_error = accurate ? 4 * u * (d / 2) + std::abs(aa + bb - 2) / 2
+                                      : 6 * u * std::sqrt(aa * bb) + u;
+  // (1 − (δ + Δδ))ⁿ/(1 − δ)ⁿ − 1 ≤ exp(n·Δδ/(x − Δδ)) − 1: exact, not its linearisation
+  // (n·Δδ/x reaches 10⁻² at n = 10⁵ near the highlight).
+  if (delta_error >= x) return kOutside;
+  return 3 + 2 * std::abs(n * std::log(x)) + std::expm1(n * delta_error / (x - delta_error)) / u;
 }
 #endif
 
@@ -80,7 +88,7 @@ Contract contract_for(const std::string& name) {
       return fixed(F::refract_view, accurate) * kappa;
     };
   } else if (name == "phong_specular" || name == "blinn_specular") {
-    c.kappa = "κ = 2n·Σ|aᵢbᵢ|/(a·b) of the power in its float inputs";
+    c.kappa = "3 + 2|n ln x| + n·Δδ/(x·u), x = a·b, Δδ the error of δ = 1 − x (contracts.cpp)";
     c.bound = power_bound;
   } else if (name.rfind("attenuation_", 0) == 0) {
     // d > 0, k ≥ 0 not all 0; and (fast reciprocal) 0 < k0 + k1·d + k2·d² < 2¹²⁶, so that
@@ -95,13 +103,13 @@ Contract contract_for(const std::string& name) {
       return fixed(F::attenuation, accurate);
     };
   } else if (name == "beckmann_D") {
-    // Accurate: ≤ 4 + 2·tan²α/m² ulp for 0 < N·H ≤ 1, m in (0, 1]; the fast mode (the
+    // Accurate: ≤ 4 + 5·tan²α/m² ulp for 0 < N·H ≤ 1, m in (0, 1]; the fast mode (the
     // direct form) states no bound.
     c.bound = [](const float* in, const float* p, bool accurate) {
       const double c0 = in[0], m = p[0];
       if (!accurate || !(c0 > 0 && c0 <= 1) || !(m > 0 && m <= 1)) return kOutside;
       const double tan2 = (1 - c0 * c0) / (c0 * c0);
-      return 4 + 2 * tan2 / (m * m);
+      return 4 + 5 * tan2 / (m * m);
     };
   } else if (name == "ggx_D") {  // 0 < N·H ≤ 1, α in (0, 1]
     c.bound = [](const float* in, const float* p, bool accurate) {
@@ -115,10 +123,12 @@ Contract contract_for(const std::string& name) {
       if (!(in[3] > 0)) return kOutside;
       return fixed(F::cook_torrance_g, accurate);
     };
-  } else if (name == "fresnel_schlick") {  // c, F0 in [0, 1]
+  } else if (name == "fresnel_schlick") {
+    // c, F0 in [0, 1]: FormulaInfo's 3 ulp for c ≥ ½ (1 − c exact); 10 ulp below, where the
+    // rounding of 1 − c enters the fifth power (kernels-inl.h).
     c.bound = [](const float* in, const float* p, bool accurate) {
       if (!(in[0] >= 0 && in[0] <= 1) || !(p[0] >= 0 && p[0] <= 1)) return kOutside;
-      return fixed(F::fresnel_schlick, accurate);
+      return in[0] >= 0.5f ? fixed(F::fresnel_schlick, accurate) : 10.0;
     };
   } else if (name == "fresnel_exact") {
     // c in [0, 1], η ≥ 1, away from c = 0 (here c ≥ 2⁻¹⁰); times κ as η → 1.
