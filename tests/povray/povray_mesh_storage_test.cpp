@@ -3,7 +3,9 @@
 // exponent n: an error δ in N·H becomes about n·(N·H)^(n−1)·δ·Ks·Is in Blinn's term. Measured
 // here on obj_mesh (Blinn, n = 48), that is not the cause: the predicted amplification of the
 // normals' rounding is far below the excess, and the reference rendering the very mesh POV-Ray
-// holds (world-space positions and corner normals rounded to float) still leaves it.
+// holds (world-space positions and corner normals rounded to float) still leaves it. A single
+// small triangle shows where it comes from: POV-Ray's own arithmetic on a triangle small
+// compared with its distance from the origin.
 #include "povray_test_util.hpp"
 #include "shadeproof/model/scene_io.hpp"
 #include "world_mesh.hpp"
@@ -14,9 +16,13 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace shadeproof::povray::test {
 namespace {
@@ -118,7 +124,99 @@ TEST(PovrayMeshStorage, FloatVerticesAndNormalsDoNotExplainTheExcess) {
   EXPECT_GT(against_stored.values, 0);  // but the float mesh leaves the excess in place
 }
 
-#else
+#endif
+
+// One small smooth triangle (edge ~0.02, normals 0.3–0.6 apart, tilted 60° to the view) with a
+// Blinn highlight n = 500, against the closed form on the float-rounded vertices and unit
+// normals POV-Ray stores. Centred at the origin it matches to half a 16-bit step; moved to
+// z = 3 (the same triangle, the same view) it does not: POV-Ray's own arithmetic on the triangle
+// loses accuracy in proportion to its distance from the origin over its size — what a plane
+// distance or plane normal kept as float would do (an offset of ~|P|·2⁻²⁴ moves the hit point
+// across a small triangle, and with it the interpolation weights). A large triangle at z = 3
+// is exact again.
+struct SmoothTriangleResult {
+  int pixels = 0, beyond = 0;  // pixels inside the triangle, beyond the 16-bit bound
+  double worst = 0;
+};
+
+SmoothTriangleResult smooth_triangle_highlight(double z, double size) {
+  using V3 = Eigen::Vector3d;
+  auto to_f = [](const V3& v) -> V3 {
+    return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+  };
+  auto vec = [](const V3& v) {
+    char b[120];
+    std::snprintf(b, sizeof b, "<%.17g,%.17g,%.17g>", v.x(), v.y(), v.z());
+    return std::string(b);
+  };
+  const double tilt = 60 * std::numbers::pi / 180, n = 500;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(tilt, V3::UnitX()).toRotationMatrix();
+  const V3 corner[3] = {R * V3(-size, -size, 0) + V3(0, 0, z), R * V3(size, -size, 0) + V3(0, 0, z),
+                        R * V3(0, size, 0) + V3(0, 0, z)};
+  const V3 normal[3] = {R * V3(0.3, 0.1, 1).normalized(), R * V3(-0.3, 0.05, 1).normalized(),
+                        R * V3(0.05, -0.3, 1).normalized()};
+  const V3 eye(0, 0, 5), light(0, -3.4641, z - 2);  // the mirror direction of the view
+  const int w = 32;
+  const double fov = 2 * std::atan(1.1 * size / (5 - z)) * 180 / std::numbers::pi;
+  char finish[200];
+  std::snprintf(finish, sizeof finish,
+                "finish { ambient 0 emission 0 diffuse 0 brilliance 1 phong 0 specular 0.9 "
+                "roughness %.17g }",
+                1 / n);
+  const std::string sdl =
+      header_sdl() + camera_sdl(fov, w, w) + "light_source { " + vec(light) +
+      " color rgb <1,1,1> }\nmesh2 { vertex_vectors { 3, " + vec(corner[0]) + ", " +
+      vec(corner[1]) + ", " + vec(corner[2]) + " }\n normal_vectors { 3, " + vec(normal[0]) +
+      ", " + vec(normal[1]) + ", " + vec(normal[2]) +
+      " }\n face_indices { 1, <0,1,2> } normal_indices { 1, <0,1,2> }\n no_shadow texture { "
+      "pigment { rgb 1 } " + finish + " } }\n";
+  const model::Image image = run_sdl(sdl, w, w, OutputFormat::png16, Options{});
+  // The closed form on what POV-Ray stores: float vertices, float unit normals.
+  V3 p[3], m[3];
+  for (int k = 0; k < 3; ++k) {
+    p[k] = to_f(corner[k]);
+    m[k] = to_f(normal[k]);
+  }
+  const V3 face = (p[1] - p[0]).cross(p[2] - p[0]);
+  const double t = std::tan(fov * std::numbers::pi / 360);
+  SmoothTriangleResult out;
+  for (int j = 0; j < w; ++j)
+    for (int i = 0; i < w; ++i) {
+      const V3 d = V3((2 * (i + 0.5) / w - 1) * t, (1 - 2 * (j + 0.5) / w) * t, -1).normalized();
+      const V3 P = eye + (p[0] - eye).dot(face) / d.dot(face) * d;
+      const double b0 = (p[2] - p[1]).cross(P - p[1]).dot(face) / face.squaredNorm();
+      const double b1 = (p[0] - p[2]).cross(P - p[2]).dot(face) / face.squaredNorm();
+      const double b2 = 1 - b0 - b1;
+      if (std::min({b0, b1, b2}) < 1e-3) continue;  // inside, away from the edges
+      const V3 N = (b0 * m[0] + b1 * m[1] + b2 * m[2]).normalized();
+      const V3 L = (light - P).normalized();
+      const V3 Hv = (L - d).normalized();
+      const double want = N.dot(L) > 0 ? 0.9 * std::pow(std::max(N.dot(Hv), 0.0), n) : 0.0;
+      const double e = std::abs(static_cast<double>(image.r[image.index(i, j)]) - want);
+      ++out.pixels;
+      out.worst = std::max(out.worst, e);
+      out.beyond += e > kTolerance;
+    }
+  return out;
+}
+
+TEST(PovrayMeshStorage, SmallTrianglesFarFromTheOriginLoseInterpolationAccuracy) {
+  SHADEPROOF_REQUIRE_POVRAY();
+  const SmoothTriangleResult at_origin = smooth_triangle_highlight(0, 0.01);
+  const SmoothTriangleResult far = smooth_triangle_highlight(3, 0.01);
+  const SmoothTriangleResult large = smooth_triangle_highlight(3, 1);
+  std::printf("small triangle at the origin: %d of %d pixels beyond the bound (worst %.3g); at "
+              "z = 3: %d (worst %.3g); a large one at z = 3: %d (worst %.3g)\n",
+              at_origin.beyond, at_origin.pixels, at_origin.worst, far.beyond,
+              far.worst, large.beyond, large.worst);
+  EXPECT_GT(at_origin.pixels, 100);
+  EXPECT_EQ(at_origin.beyond, 0);
+  EXPECT_GT(far.beyond, 10);
+  EXPECT_GT(far.worst, 2 * kTolerance);
+  EXPECT_EQ(large.beyond, 0);
+}
+
+#if !SHADEPROOF_HAVE_REFERENCE
 
 TEST(PovrayMeshStorage, FloatVerticesAndNormalsDoNotExplainTheExcess) {
   GTEST_SKIP() << "reference renderer unavailable in this build";
