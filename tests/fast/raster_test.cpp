@@ -225,6 +225,101 @@ TEST_P(RasterTest, ThreadCountDoesNotChangePixels) {
   EXPECT_GT(covered(a).size(), 1000u);
 }
 
+// A grid of two triangles per cell over the whole of square_view_scene(size), z = 0.
+std::pair<std::vector<Vec3>, std::vector<std::array<std::uint32_t, 3>>> screen_grid(int cells,
+                                                                                 int size) {
+  std::vector<Vec3> p;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  for (int y = 0; y <= cells; ++y)
+    for (int x = 0; x <= cells; ++x)
+      p.push_back(world_at_screen(size * x / static_cast<double>(cells),
+                                  size * y / static_cast<double>(cells), size));
+  auto at = [&](int x, int y) { return static_cast<std::uint32_t>(y * (cells + 1) + x); };
+  for (int y = 0; y < cells; ++y)
+    for (int x = 0; x < cells; ++x) {
+      tris.push_back({at(x, y), at(x, y + 1), at(x + 1, y)});
+      tris.push_back({at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)});
+    }
+  return {p, tris};
+}
+
+// Set-up and binning run in parallel over chunks of thousands of triangles; bins must still
+// list triangles in ascending id. Two identical copies of a grid of ~1-pixel triangles, the
+// second in later chunks: at equal depth the first copy's (lower) ids win every pixel, on
+// one thread and on two.
+TEST_P(RasterTest, ChunkedSetUpKeepsPrimitiveOrder) {
+  constexpr int kCells = 100, kGridSize = 128;  // 20000 triangles per copy
+  model::Scene s = square_view_scene(kGridSize);
+  model::Material m;
+  m.emission = {1, 1, 1};
+  s.materials.push_back(m);
+  auto [p, tris] = screen_grid(kCells, kGridSize);
+  const auto copy = tris.size();
+  for (std::size_t t = 0; t < copy; ++t) tris.push_back(tris[t]);
+  s.objects.push_back(mesh_object(p, tris, model::Shading::flat));
+  for (int threads : {1, 2}) {
+    Options o = options();
+    o.threads = threads;
+    const model::Image image = render(s, o);
+    std::size_t covered_pixels = 0;
+    for (std::size_t i = 0; i < image.pixel_count(); ++i) {
+      if (image.id[i] == 0) continue;
+      ++covered_pixels;
+      ASSERT_LE(image.id[i], copy) << "pixel " << i << " on " << threads << " thread(s)";
+    }
+    EXPECT_EQ(covered_pixels, image.pixel_count());  // the grid covers the whole image
+  }
+}
+
+// A Renderer keeps its buffers between frames: frames of other scenes in between (more and
+// fewer triangles, other shading, another size) leave no trace in the next one.
+TEST_P(RasterTest, ReusedRendererGivesFreshImages) {
+  model::Scene phong = square_view_scene(96);
+  model::Material m;
+  m.diffuse = {0.7, 0.5, 0.3};
+  m.specular = {0.3, 0.3, 0.3};
+  m.shininess = 20;
+  phong.materials.push_back(m);
+  model::Light light;
+  light.position = {0.3, 0.4, 1.5};
+  phong.lights.push_back(light);
+  {
+    auto [p, tris] = screen_grid(6, 96);
+    for (auto& v : p) v.z() = 0.1 * std::sin(3 * v.x()) * std::cos(2 * v.y());
+    phong.objects.push_back(mesh_object(p, tris));
+  }
+  model::Scene gouraud = square_view_scene(160);
+  gouraud.materials.push_back(m);
+  gouraud.lights.push_back(light);
+  {
+    auto [p, tris] = screen_grid(40, 160);
+    for (auto& v : p) v.z() = -0.2 * v.x() * v.y();
+    gouraud.objects.push_back(mesh_object(p, tris, model::Shading::gouraud));
+    gouraud.objects.back().cull = model::Cull::back;
+  }
+  auto expect_same = [](const model::Image& a, const model::Image& b, const char* what) {
+    ASSERT_EQ(a.width, b.width) << what;
+    EXPECT_EQ(a.r, b.r) << what;
+    EXPECT_EQ(a.g, b.g) << what;
+    EXPECT_EQ(a.b, b.b) << what;
+    EXPECT_EQ(a.coverage, b.coverage) << what;
+    EXPECT_EQ(a.id, b.id) << what;
+    EXPECT_EQ(a.depth, b.depth) << what;
+  };
+  const model::Image fresh_phong = render(phong, options());
+  const model::Image fresh_gouraud = render(gouraud, options());
+  EXPECT_GT(covered(fresh_phong).size(), 5000u);
+  EXPECT_GT(covered(fresh_gouraud).size(), 10000u);
+  Renderer renderer;
+  model::Image image;
+  renderer.render_into(phong, options(), image);
+  expect_same(image, fresh_phong, "first frame");
+  renderer.render_into(gouraud, options(), image);
+  expect_same(image, fresh_gouraud, "larger scene after a smaller one");
+  renderer.render_into(phong, options(), image);
+  expect_same(image, fresh_phong, "smaller scene after a larger one");
+}
+
 SHADEPROOF_INSTANTIATE_FOR_TARGETS(RasterTest);
 
 TEST(NotExpressible, AnalyticSphereAndTraceAreRefused) {
