@@ -1,4 +1,5 @@
-// Binning: each set-up triangle is listed in every tile its pixel bounding box touches.
+// Binning: each set-up triangle is listed in every tile its pixel bounding box touches
+// (Frame::tile_box, from the set-up).
 // Bins are one array (Frame::bin_items, tile t from bin_start[t]). In parallel over fixed
 // chunks of triangles: each chunk counts its entries per tile, the counts give every chunk
 // its place in every bin (chunks in order), and each chunk writes its triangles there in
@@ -16,10 +17,12 @@ namespace {
 
 constexpr std::size_t kChunk = 16384;  // triangles per chunk (fixed: the order never depends on it)
 
+// The tiles of a triangle's box, from Frame::tile_box (16 bytes, written by the set-up)
+// rather than from the 128-byte triangle.
 template <class Visit>
-void for_each_tile(const Triangle& t, Visit&& visit) {
-  for (int ty = t.y0 / kTileSize; ty <= t.y1 / kTileSize; ++ty)
-    for (int tx = t.x0 / kTileSize; tx <= t.x1 / kTileSize; ++tx) visit(ty, tx);
+void for_each_tile(const std::array<std::uint32_t, 4>& box, Visit&& visit) {
+  for (std::uint32_t ty = box[1]; ty <= box[3]; ++ty)
+    for (std::uint32_t tx = box[0]; tx <= box[2]; ++tx) visit(ty, tx);
 }
 
 }  // namespace
@@ -38,8 +41,8 @@ void bin_triangles(Frame& frame) {
     std::uint32_t* count = cursor.data() + c * tiles;
     const std::size_t last = std::min(n, (c + 1) * kChunk);
     for (std::size_t i = c * kChunk; i < last; ++i)
-      for_each_tile(frame.triangles[i], [&](int ty, int tx) {
-        ++count[static_cast<std::size_t>(ty) * tiles_x + static_cast<std::size_t>(tx)];
+      for_each_tile(frame.tile_box[i], [&](std::uint32_t ty, std::uint32_t tx) {
+        ++count[std::size_t{ty} * tiles_x + tx];
       });
   });
   frame.bin_start.assign(tiles + 1, 0u);
@@ -58,8 +61,8 @@ void bin_triangles(Frame& frame) {
     std::uint32_t* next = cursor.data() + c * tiles;
     const std::size_t last = std::min(n, (c + 1) * kChunk);
     for (std::size_t i = c * kChunk; i < last; ++i)
-      for_each_tile(frame.triangles[i], [&](int ty, int tx) {
-        frame.bin_items[next[static_cast<std::size_t>(ty) * tiles_x + static_cast<std::size_t>(tx)]++] =
+      for_each_tile(frame.tile_box[i], [&](std::uint32_t ty, std::uint32_t tx) {
+        frame.bin_items[next[std::size_t{ty} * tiles_x + tx]++] =
             static_cast<std::uint32_t>(i);
       });
   });

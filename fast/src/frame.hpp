@@ -141,6 +141,9 @@ struct Frame {
   bool accurate = true;
   std::vector<Draw> draws;
   std::vector<Triangle> triangles;  // ascending primitive id
+  // Per triangle, the tiles its pixel box touches: tx0, ty0, tx1, ty1 (inclusive), written by
+  // the set-up while the triangle is in cache, so that binning never reads the triangles.
+  std::vector<std::array<std::uint32_t, 4>> tile_box;
   std::vector<float> attributes;
   int tiles_x = 0, tiles_y = 0;
   // Bins in one array: tile t lists bin_items[bin_start[t] .. bin_start[t + 1]), triangle

@@ -344,14 +344,22 @@ void setup_triangles(Frame& frame) {
   // element is overwritten below.
   frame.triangles.resize(triangles);
   frame.attributes.resize(attributes);
+  frame.tile_box.resize(triangles);
   tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
     const Chunk& c = chunks[i];
     const TriangleBuilder b = builder(c.draw);
     Counters ignored;
-    Triangle* out = frame.triangles.data() + c.out.triangle_offset;
+    Triangle* const first = frame.triangles.data() + c.out.triangle_offset;
+    Triangle* out = first;
     float* attr = frame.attributes.data() + c.out.attribute_offset;
     for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t)
       out += b.add(t, ignored, out, attr);
+    for (std::size_t k = 0; k < c.out.triangles; ++k) {
+      const Triangle& tri = first[k];
+      frame.tile_box[c.out.triangle_offset + k] = {
+          static_cast<std::uint32_t>(tri.x0 / kTileSize), static_cast<std::uint32_t>(tri.y0 / kTileSize),
+          static_cast<std::uint32_t>(tri.x1 / kTileSize), static_cast<std::uint32_t>(tri.y1 / kTileSize)};
+    }
   });
 }
 
