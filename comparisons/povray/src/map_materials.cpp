@@ -81,7 +81,7 @@ void map_materials(const model::Scene& scene, Mapping& mapping) {
       fin.checker_size = mat.texture.size;
       term("checker texture (c⊗Ka, c⊗Kd, c⊗E)", Fidelity::exact,
            "pigment checker c0⊗p, c1⊗p, scale s, translate 1e-10·s (POV-Ray's floor(q + 1e-10) "
-           "becomes floor(P/s)); a point within ~1e-9 relative of a cell edge may take either "
+           "becomes floor(P/s)); a point within ~1e-7 relative of a cell edge may take either "
            "colour (the reference counts such pixels)");
     }
 

@@ -112,7 +112,7 @@ model::Image render(const model::Scene& scene, const RenderOptions& options, Ren
   out.texture_boundary_pixels = counts.texture_boundary;
   if (counts.texture_boundary > 0)
     out.notes.push_back(std::to_string(counts.texture_boundary) +
-                        " pixels shade a checker point within 1e-9 (relative) of a cell "
+                        " pixels shade a checker point within 1e-7 (relative) of a cell "
                         "boundary: another renderer may pick the other cell there");
   note_left_out_terms(used, out.notes);
   if (options.inputs_float32) out.notes.push_back("inputs rounded to float32 first");

@@ -29,31 +29,34 @@ TextureS<S> make_texture(const model::Texture& t) {
   return out;
 }
 
-// A checker cell edge is ambiguous to another renderer within this distance, relative to
-// max(|u|, 1) for the cell coordinate u = x/s: two independent computations of a hit point
-// in double (POV-Ray's, ours) differ by some 1e-15 relative, more after refraction, but
-// far less than 1e-9. A point that close to a cell boundary may take either colour.
-inline constexpr double kCheckerAmbiguity = 1e-9;
+// A checker cell boundary is ambiguous to another renderer within this distance, relative to
+// the point's size max(|x|, |y|, |z|, s): two hit points computed in double differ by some
+// 1e-15 relative (more after refraction), but POV-Ray keeps a mesh triangle's plane in single
+// precision (docs/povray.md, PovrayMeshStorage), so its hit points on meshes can be off by
+// ~2⁻²⁴ ≈ 6e-8 relative: 1e-7 covers that (grazing rays, which stretch it, can exceed it).
+// A point that close to a cell boundary may take either colour.
+inline constexpr double kCheckerAmbiguity = 1e-7;
 
 // The checker's parity at P: (floor(x/s) + floor(y/s) + floor(z/s)) mod 2, 0 or 1; each
 // floor is reduced mod 2 first (f − 2·floor(f/2), exact for an integral f), so no integer
 // conversion can overflow. Domain: finite P. Exact: x/s is one rounding in S, floor and the
-// reduction are exact. `near_boundary` is set when some u = x/s lies within
-// kCheckerAmbiguity·max(|u|, 1) of an integer.
+// reduction are exact. `near_boundary` is set when some coordinate lies within
+// kCheckerAmbiguity·max(|x|, |y|, |z|, s) of a cell boundary (in world units).
 template <class S>
 int checker_parity(const Vec3<S>& P, const S& size, bool& near_boundary) {
   using std::abs;
   using std::floor;
   using std::max;
   int parity = 0;
+  const S scale = max(max(S(abs(P[0])), S(abs(P[1]))), max(S(abs(P[2])), size));
   near_boundary = false;
   for (int k = 0; k < 3; ++k) {
     const S u = P[k] / size;
     const S f = floor(u);
     const S bit = f - S(2) * floor(f / S(2));
     parity ^= bit != S(0) ? 1 : 0;
-    const S gap = u - f < S(f + S(1)) - u ? S(u - f) : S(S(f + S(1)) - u);
-    if (gap <= S(kCheckerAmbiguity) * max(S(abs(u)), S(1))) near_boundary = true;
+    const S gap = u - f < S(f + S(1)) - u ? S(u - f) : S(S(f + S(1)) - u);  // in cells
+    if (gap * size <= S(kCheckerAmbiguity) * scale) near_boundary = true;
   }
   return parity;
 }

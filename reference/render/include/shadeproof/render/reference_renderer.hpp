@@ -38,8 +38,9 @@ struct RenderLog {
   std::uint64_t dropped_triangles = 0;    // entirely behind the near plane or off the guard band
   std::uint64_t covered_pixels = 0;
   std::uint64_t nonfinite_pixels = 0;     // NaN or Inf produced in a covered pixel
-  // Pixels whose colour used a checker texture at a point within 1e-9 (relative) of a cell
-  // boundary: another renderer's cell may differ there (reference/render/src/texture.hpp).
+  // Pixels whose colour used a checker texture at a point within 1e-7 (relative to the point's
+  // size) of a cell boundary: another renderer's cell may differ there
+  // (reference/render/src/texture.hpp).
   // Flat and Gouraud faces count once per face or vertex evaluation, not per pixel.
   std::uint64_t texture_boundary_pixels = 0;
   // --certify
