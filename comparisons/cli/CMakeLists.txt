@@ -11,7 +11,9 @@ if(TARGET shadeproof_fast_faulty AND TARGET shadeproof_harness_faulty AND
   add_executable(shadeproof-faulty ${cli}/main.cpp ${cli}/command.cpp ${shadeproof_faulty_commands})
   target_include_directories(shadeproof-faulty PRIVATE ${cli} ${PROJECT_SOURCE_DIR}/reference/model/include)
   target_link_libraries(shadeproof-faulty PRIVATE CLI11::CLI11 shadeproof::warnings shadeproof::opt_reference)
-  foreach(lib model reference fast compare harness povray mesa formulas_report)
+  # Not formulas_report: it links the clean fast path (its kernels), and a program must hold
+  # one copy of the fast path only. `shadeproof-faulty formulas` is therefore not available.
+  foreach(lib model reference fast compare harness povray mesa)
     string(TOUPPER ${lib} LIB)
     if(lib STREQUAL "fast")
       target_link_libraries(shadeproof-faulty PRIVATE shadeproof_fast_faulty)

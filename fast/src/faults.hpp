@@ -67,6 +67,10 @@ inline Fault parse_fault(std::string_view name) {
 
 #if defined(SHADEPROOF_FAULT_INJECTION) && SHADEPROOF_FAULT_INJECTION
 
+// The two builds' definitions differ, so they live in different inline namespaces: never the
+// same symbol with two meanings, even if both libraries met in one program.
+inline namespace with_faults {
+
 inline Fault g_selected = Fault::kNone;  // written only by select_fault_from_environment
 
 // Reads SHADEPROOF_FAULT once per process (a thread-safe static: the first render that
@@ -81,12 +85,16 @@ inline void select_fault_from_environment() {
   (void)selected;
 }
 
+}  // namespace with_faults
+
 #define SHADEPROOF_FAULT(fault) \
   (::shadeproof::fast::faults::g_selected == ::shadeproof::fast::faults::Fault::fault)
 
 #else
 
+inline namespace without_faults {
 inline void select_fault_from_environment() {}
+}  // namespace without_faults
 
 #define SHADEPROOF_FAULT(fault) false
 
