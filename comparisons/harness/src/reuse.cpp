@@ -47,10 +47,11 @@ std::string render_key(const std::string& scene_path, const Configuration& c) {
 
 void stamp_for_reuse(model::Image& image, const std::string& key, const Timing& timing) {
   image.metadata[kReuseKeyAttribute] = key;
-  image.metadata["shadeproof:seconds"] = std::to_string(timing.median) + " " +
-                                         std::to_string(timing.min) + " " +
-                                         std::to_string(timing.max) + " " +
-                                         std::to_string(timing.repeats);
+  // %.17g: every double read back exactly (std::to_string keeps only 6 decimals).
+  char text[128];
+  std::snprintf(text, sizeof text, "%.17g %.17g %.17g %d", timing.median, timing.min,
+                timing.max, timing.repeats);
+  image.metadata["shadeproof:seconds"] = text;
 }
 
 std::optional<Reused> find_reusable(const std::string& reuse_dir, const std::string& scene,
