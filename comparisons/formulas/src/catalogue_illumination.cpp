@@ -380,7 +380,9 @@ double cook_torrance_condition(const float* in, const float* p) {
     kappa = std::max(kappa, 2 / std::abs(c * c * (m2 - 1) + 1));
   else
     kappa = std::max(kappa, 2 / (m2 * c * c));
-  return std::isfinite(kappa) ? std::max(1.0, kappa) : 1.0;
+  // An exact cancellation is infinitely ill-conditioned (κ capped at 1e300); NaN inputs: 1.
+  if (std::isnan(kappa)) return 1.0;
+  return std::clamp(kappa, 1.0, 1e300);
 }
 
 }  // namespace

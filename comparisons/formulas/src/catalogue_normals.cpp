@@ -122,7 +122,9 @@ double vertex_condition(const float* in, const float*, model::VertexWeighting w)
     abs_sum += weight;
   }
   const double kappa = abs_sum / sum.norm() * parts;
-  return std::isfinite(kappa) ? std::max(1.0, kappa) : 1.0;
+  // An exact cancellation is infinitely ill-conditioned (κ capped at 1e300); NaN inputs: 1.
+  if (std::isnan(kappa)) return 1.0;
+  return std::clamp(kappa, 1.0, 1e300);
 }
 
 #if SHADEPROOF_HAVE_FAST

@@ -26,6 +26,13 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
+// The first `count` values and "…" (the lighting equation's sets carry ~60 parameters; the
+// JSON has them all).
+std::string join_first(const std::vector<std::string>& v, std::size_t count) {
+  if (v.size() <= count) return join(v);
+  return join(std::vector<std::string>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(count))) + ", …";
+}
+
 const Measurement* find(const Report& r, const std::string& formula, const std::string& set,
                         const std::string& variant) {
   for (const Measurement& m : r.rows)
@@ -93,7 +100,10 @@ std::string to_markdown(const Report& r) {
      << "grazing incidence for η → 1: its `ulp/κ` column divides each point's error by the "
      << "problem's condition number κ = (|cos θi| + sin²θi)/(η²·|radicand|) ≥ 1 — about 1 "
      << "is what any float32 formulation can reach there. The exact Fresnel F at η → 1 likewise "
-     << "(g − c cancels): κ = 2η²(g + c)/(g·|η² − 1|).\n\n";
+     << "(g − c cancels): κ = 2η²(g + c)/(g·|η² − 1|). Vertex normals: the cancellation of "
+     << "Σwᵢnᵢ times that of each face's cross product (and of acos for angle weights); the "
+     << "lighting equation: κ = n, the specular power's; the whole Cook–Torrance: the halfway "
+     << "vector as L → −V (4/|L + V|²) and D near its peak (docs/formulas.md states each).\n\n";
 
   // The reading: where naive float32 loses the most bits, and what recovers them.
   md << "## Reading\n\n";
@@ -136,7 +146,7 @@ std::string to_markdown(const Report& r) {
   }
   md << "The reference at 256 bits agrees with 512 bits to at least " << fmt(min_ref, 1)
      << " bits on every set (" << fmt(min_ref_cond, 1)
-     << " bits once log2 κ is added back for refraction and the exact Fresnel at η → 1), far beyond "
+     << " bits once log2 κ is added back for the conditioned formulas), far beyond "
      << "float32's 24: the reference's own error does not enter the ULP columns.\n\n";
 
   for (const FormulaInfo& f : r.formulas) {
@@ -159,7 +169,7 @@ std::string to_markdown(const Report& r) {
            << " | " << fmt(m->max_bits, 2) << " | " << fmt(m->mean_bits, 2) << " | ";
         if (cond) md << fmt(m->max_conditioned_ulp) << " | ";
         md << m->nan_produced << " | " << m->inf_produced << " | " << m->special_mismatch
-           << " | " << m->excluded << " | " << join(m->worst_input) << " | "
+           << " | " << m->excluded << " | " << join_first(m->worst_input, 16) << " | "
            << (m->ns_per_eval >= 0 ? fmt(m->ns_per_eval, 1) : "—") << " |\n";
       }
     md << "\n";
