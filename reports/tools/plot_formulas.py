@@ -17,6 +17,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 SKIP_SETS = {"nan_inf_inputs"}
 
@@ -77,6 +78,9 @@ def error_time_plot(report, out):
             timed = True
             ax.scatter([ns], [bits], s=14, marker=markers[j % len(markers)], label=short(v))
         ax.set_xscale("log")
+        # Narrow ranges of a log axis get crowded minor labels: keep the major ones only.
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        ax.xaxis.set_major_locator(matplotlib.ticker.LogLocator(numticks=3))
         ax.set_title(f, fontsize=6)
         ax.tick_params(labelsize=5)
     for k in range(len(formulas), nrows * cols):
