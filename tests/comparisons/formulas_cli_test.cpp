@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -14,9 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The output folder of this process (ctest may run the tests of this file in parallel).
+fs::path out_dir() {
+  return fs::temp_directory_path() / ("shadeproof_formulas_cli_test_" + std::to_string(::getpid()));
+}
+
 const nlohmann::json& reduced_run() {
   static const nlohmann::json j = [] {
-    const fs::path dir = fs::temp_directory_path() / "shadeproof_formulas_cli_test";
+    const fs::path dir = out_dir();
     fs::remove_all(dir);
     const test::CliRun run =
         test::run_shadeproof("formulas", "--samples 12 --seed 5 --out '" + dir.string() + "'");
@@ -41,7 +48,7 @@ bool has_set(const std::set<std::string>& sets, const std::string& part) {
   return false;
 }
 
-TEST(FormulasCli, EveryFormulaOfTheSpecification) {
+void every_formula_of_the_specification() {
   const auto sets = sets_of(reduced_run());
   for (const char* name :
        {"face_normal", "vertex_normal_average", "vertex_normal_area", "vertex_normal_angle",
@@ -57,7 +64,7 @@ TEST(FormulasCli, EveryFormulaOfTheSpecification) {
   }
 }
 
-TEST(FormulasCli, EveryNamedStiffCase) {
+void every_named_stiff_case() {
   const auto sets = sets_of(reduced_run());
   const std::pair<const char*, const char*> cases[] = {
       {"lambert", "grazing N·L -> 0+"}, {"lambert", "N·L exactly 0"},
@@ -96,7 +103,7 @@ TEST(FormulasCli, EveryNamedStiffCase) {
   }
 }
 
-TEST(FormulasCli, ReportAndConvergenceWritten) {
+void report_convergence_and_plots_written() {
   const nlohmann::json& j = reduced_run();
   ASSERT_TRUE(j.contains("reference_check"));
   for (const auto& c : j.at("reference_check")) {
@@ -105,11 +112,20 @@ TEST(FormulasCli, ReportAndConvergenceWritten) {
     EXPECT_EQ(c.at("convergence")[1].at("bits"), 113);
     EXPECT_EQ(c.at("convergence")[2].at("bits"), 256);
   }
-  const fs::path dir = fs::temp_directory_path() / "shadeproof_formulas_cli_test";
+  const fs::path dir = out_dir();
   EXPECT_TRUE(fs::exists(dir / "formulas.md"));
   // The plots need matplotlib (Debian's python3-matplotlib in CI).
   EXPECT_TRUE(fs::exists(dir / "formulas_bits.png"));
   EXPECT_TRUE(fs::exists(dir / "formulas_error_time.png"));
+}
+
+// One reduced run (seconds), three checks.
+TEST(FormulasCli, ReducedRunCoversTheSpecification) {
+  every_formula_of_the_specification();
+  every_named_stiff_case();
+  report_convergence_and_plots_written();
+  std::error_code ec;
+  fs::remove_all(out_dir(), ec);
 }
 
 }  // namespace

@@ -66,7 +66,51 @@ TEST_P(HooksTest, FixedBoundsHold) {
   }
 }
 
+// hooks::shade runs the draw's own kernel with the frame's parameters: a light along N on a
+// diffuse material with emission gives E + Kd⊗Id exactly (every product and sum exact).
+TEST_P(HooksTest, ShadeIsTheLightingEquationOfTheScene) {
+  model::Scene scene;
+  scene.path = "hooks_test";
+  scene.viewer = model::Viewer::infinite;
+  scene.materials.emplace_back();
+  scene.materials[0].diffuse = {0.5, 0.25, 1};
+  scene.materials[0].emission = {0.25, 0.5, 0};
+  scene.objects.emplace_back();
+  model::Light light;
+  light.type = model::LightType::directional;
+  light.direction = {0, 0, -1};  // L = (0, 0, 1)
+  light.diffuse = {1, 1, 0.5};
+  scene.lights.push_back(light);
+  const float P[3] = {0, 0, -1}, N[3] = {0, 0, 2};  // N as given; the kernel normalises it
+  for (Mode mode : {Mode::accurate, Mode::fast}) {
+    float rgb[3] = {-1, -1, -1};
+    hooks::shade(scene, GetParam(), mode, P, N, rgb);
+    EXPECT_EQ(rgb[0], 0.75f);
+    EXPECT_EQ(rgb[1], 0.75f);
+    EXPECT_EQ(rgb[2], 0.5f);
+  }
+  scene.lights[0].direction = {0, 0, 1};  // behind the surface: emission only
+  float rgb[3];
+  hooks::shade(scene, GetParam(), Mode::accurate, P, N, rgb);
+  EXPECT_EQ(rgb[0], 0.25f);
+  EXPECT_EQ(rgb[2], 0.0f);
+}
+
 SHADEPROOF_INSTANTIATE_FOR_TARGETS(HooksTest);
+
+// hooks::vertex_normals is the fast path's own vertex normal: a flat square fan around a
+// vertex has the normal of its plane, with every weighting.
+TEST(Hooks, VertexNormalsOfAFlatFan) {
+  model::Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}};
+  for (auto w : {model::VertexWeighting::average, model::VertexWeighting::area,
+                 model::VertexWeighting::angle}) {
+    const auto n = hooks::vertex_normals(mesh.positions, mesh, w);
+    ASSERT_EQ(n.size(), 5u);
+    EXPECT_EQ(n[0], model::Vec3(0, 0, 1));
+  }
+}
 
 }  // namespace
 }  // namespace shadeproof::fast::testing
