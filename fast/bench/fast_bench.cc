@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <thread>
@@ -28,12 +29,20 @@ using detail::Backend;
 // 55, the specular term and the sum 12.
 constexpr double kBlinnFlopsPerPixelLight = 147;
 
-double fma_peak_flops(const Backend& b) {  // one thread, flops/s
+// This thread's CPU time in seconds: the peak is then measured like the kernel's rate (CPU
+// time), not shortened by whatever else the machine is running.
+double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double fma_peak_flops(const Backend& b) {  // one thread, flops per CPU second
   const std::size_t iterations = 20'000'000;
   b.fma_peak_loop(1000);
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = thread_seconds();
   benchmark::DoNotOptimize(b.fma_peak_loop(iterations));
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double s = thread_seconds() - t0;
   return 2.0 * 8 * static_cast<double>(b.lanes) * static_cast<double>(iterations) / s;
 }
 
