@@ -159,7 +159,7 @@ INSTANTIATE_TEST_SUITE_P(
             "/default/pairs/0/floor", "unknown configuration 'reference-f32'"},
         Bad{"floor_is_a", R"({"a": "fast-fast", "floor": "fast-fast", "max-ratio": 4, "why": "x"})",
             "/default/pairs/0/floor", "third configuration"}),
-    [](const ::testing::TestParamInfo<Bad>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<Bad>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
 }  // namespace shadeproof::harness
