@@ -1,5 +1,6 @@
 // Per-thread scratch of one tile: depth and id buffers (pass 1), colour (pass 2), and the
-// queue of surface points waiting for the per-pixel shading kernel. Plain data.
+// queue of surface points waiting for the per-pixel shading kernel (plain data); and the
+// Workspace a Renderer keeps between frames.
 #pragma once
 
 #include "frame.hpp"
