@@ -153,7 +153,8 @@ HWY_INLINE VF<D> ReciprocalSqrt(D d, VF<D> x) {
 
 // 1/x. Accurate: correctly rounded division (0.5 ulp). Fast: the estimate refined by one
 // Newton step r ← r(2 − x·r): ≤ 2 ulp on x86 targets; the scalar target divides.
-// x finite, nonzero, |x| < 2¹²⁶.
+// x finite, nonzero, |x| < 2¹²⁶. Outside that domain both modes give the limit: ±∞ for ±0
+// and (fast) subnormal x, 0 or a subnormal beyond 2¹²⁶, NaN for NaN.
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> Reciprocal(D d, VF<D> x) {
 #if HWY_TARGET == HWY_SCALAR
@@ -162,8 +163,11 @@ HWY_INLINE VF<D> Reciprocal(D d, VF<D> x) {
   if constexpr (kAccurate) {
     return hn::Div(hn::Set(d, 1.0f), x);
   } else {
+    // Where the estimate is 0 or ∞ (|x| beyond 2¹²⁶, or subnormal, or ±0) the Newton step
+    // gives 0·∞ = NaN or −∞: the estimate itself is then the right limit.
     const VF<D> r = hn::ApproximateReciprocal(x);
-    return hn::Mul(r, hn::NegMulAdd(x, r, hn::Set(d, 2.0f)));
+    const VF<D> refined = hn::Mul(r, hn::NegMulAdd(x, r, hn::Set(d, 2.0f)));
+    return hn::IfThenElse(hn::IsFinite(refined), refined, r);
   }
 #endif
 }

@@ -16,6 +16,7 @@
 #include "kernels-inl.h"
 
 #include <cmath>
+#include <limits>
 
 HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
@@ -255,9 +256,19 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
       }
     }
-    hn::StoreU(I.x, d, out[0] + i);
-    hn::StoreU(I.y, d, out[1] + i);
-    hn::StoreU(I.z, d, out[2] + i);
+    // A non-finite normal or point (inputs that overflowed float32) makes the pixel NaN, so
+    // that the render counts it among its non-finite pixels instead of showing a colour that
+    // looks valid: max(N·L, 0) would turn the NaN cosine into 0 and leave E + Ka⊗Ia. x·0 is
+    // NaN exactly when x is not finite.
+    const VF<D> probe = hn::Add(hn::Add(hn::Add(hn::Mul(Nraw.x, zero), hn::Mul(Nraw.y, zero)),
+                                        hn::Add(hn::Mul(Nraw.z, zero), hn::Mul(A.x, zero))),
+                                hn::Add(hn::Add(hn::Mul(A.y, zero), hn::Mul(A.z, zero)),
+                                        hn::Add(hn::Add(O.x, O.y), O.z)));
+    const auto invalid = hn::IsNaN(hn::Mul(probe, zero));
+    const VF<D> nan = hn::Set(d, std::numeric_limits<float>::quiet_NaN());
+    hn::StoreU(hn::IfThenElse(invalid, nan, I.x), d, out[0] + i);
+    hn::StoreU(hn::IfThenElse(invalid, nan, I.y), d, out[1] + i);
+    hn::StoreU(hn::IfThenElse(invalid, nan, I.z), d, out[2] + i);
   }
 }
 

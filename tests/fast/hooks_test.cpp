@@ -96,6 +96,52 @@ TEST_P(HooksTest, ShadeIsTheLightingEquationOfTheScene) {
   EXPECT_EQ(rgb[2], 0.0f);
 }
 
+// Beyond the polynomial's float range the attenuation is its limit in both modes: the fast
+// mode's reciprocal estimate must not be spoilt by its Newton step (0·∞, −∞).
+TEST_P(HooksTest, AttenuationAtTheEndsOfTheRangeIsItsLimit) {
+  const float dist[2] = {3.73871526e-22f, 2.68196368e+28f};  // d² underflows / overflows
+  const float* in[1] = {dist};
+  float out[2] = {-1, -1};
+  float* op[1] = {out};
+  const float unclamped[4] = {0, 0, 1, INFINITY}, clamped[4] = {0, 0, 1, 1};
+  for (Mode mode : {Mode::accurate, Mode::fast}) {
+    hooks::evaluate(Formula::attenuation, GetParam(), mode, 2, in, op, unclamped);
+    EXPECT_EQ(out[0], INFINITY) << "mode " << int(mode);  // 1/d², d² below the subnormals
+    EXPECT_GE(out[1], 0.0f) << "mode " << int(mode);      // 1/d² ≈ 1.4e-57 → 0
+    EXPECT_LE(out[1], 1e-37f) << "mode " << int(mode);
+    hooks::evaluate(Formula::attenuation, GetParam(), mode, 2, in, op, clamped);
+    EXPECT_EQ(out[0], 1.0f) << "mode " << int(mode);
+    EXPECT_LE(out[1], 1e-37f) << "mode " << int(mode);
+  }
+}
+
+// A non-finite normal gives a NaN pixel (counted by the render as non-finite), not the
+// emission colour that max(N·L, 0) = 0 would leave.
+TEST_P(HooksTest, ShadeOfANonFiniteNormalIsNaN) {
+  model::Scene scene;
+  scene.path = "hooks_test";
+  scene.viewer = model::Viewer::infinite;
+  scene.materials.emplace_back();
+  scene.materials[0].diffuse = {0.5, 0.25, 1};
+  scene.materials[0].specular = {0.5, 0.5, 0.5};
+  scene.materials[0].shininess = 20;
+  scene.materials[0].emission = {0.25, 0.5, 0};
+  scene.objects.emplace_back();
+  model::Light light;
+  light.type = model::LightType::directional;
+  light.direction = {0, 0, -1};
+  light.diffuse = {1, 1, 0.5};
+  scene.lights.push_back(light);
+  const float P[3] = {0, 0, -1};
+  const float bad[3][3] = {{NAN, 0, 1}, {0, INFINITY, 1}, {0, 0, -INFINITY}};
+  for (const auto& N : bad)
+    for (Mode mode : {Mode::accurate, Mode::fast}) {
+      float rgb[3] = {0, 0, 0};
+      hooks::shade(scene, GetParam(), mode, P, N, rgb);
+      for (float c : rgb) EXPECT_TRUE(std::isnan(c)) << "mode " << int(mode) << " N " << N[0] << " " << N[1] << " " << N[2];
+    }
+}
+
 SHADEPROOF_INSTANTIATE_FOR_TARGETS(HooksTest);
 
 // hooks::vertex_normals is the fast path's own vertex normal: a flat square fan around a
