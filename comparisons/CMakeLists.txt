@@ -19,3 +19,6 @@ foreach(lib model reference fast compare harness povray mesa formulas_report)
   endif()
 endforeach()
 set_target_properties(shadeproof PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+
+# shadeproof-faulty: the same command line linked to the fast path's fault-injection copy.
+include(${CMAKE_CURRENT_LIST_DIR}/cli/CMakeLists.txt)

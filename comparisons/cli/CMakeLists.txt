@@ -2,8 +2,8 @@
 # fast path's fault-injection copy (fast/CMakeLists.txt, SHADEPROOF_FAULT_INJECTION) through
 # the harness archive that carries it. SHADEPROOF_FAULT=<name> in its environment selects the
 # fault (fast/src/faults.hpp); without it, it renders as `shadeproof` does.
-# Included at the end of the top-level directory (comparisons/harness/CMakeLists.txt), when
-# every library exists; a second inclusion does nothing.
+# Included at the end of comparisons/CMakeLists.txt, when every library exists; a second
+# inclusion does nothing.
 if(TARGET shadeproof_fast_faulty AND TARGET shadeproof_harness_faulty AND
    NOT TARGET shadeproof-faulty)
   set(cli "${PROJECT_SOURCE_DIR}/comparisons/cli")

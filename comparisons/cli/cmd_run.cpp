@@ -96,6 +96,10 @@ Runner setup(CLI::App& app) {
       ->check(CLI::Range(0.001, 1e6))
       ->capture_default_str();
   command->add_flag("--keep-images", o.keep_images, "Keep every EXR in OUT/scenes/<scene>/");
+  command->add_option("--reuse", o.reuse_dir,
+                      "Take reference renders from this earlier run's --out (kept with "
+                      "--keep-images) when of the same scene file and configuration")
+      ->check(CLI::ExistingDirectory);
   command->add_flag("--no-plot", args->no_plot, "Skip the error-versus-time plots");
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   return [args] { return run(*args); };

@@ -47,16 +47,3 @@ if(TARGET shadeproof_fast_faulty)
   target_link_libraries(shadeproof_harness_faulty
     PUBLIC shadeproof_harness_objects PRIVATE shadeproof_fast_faulty)
 endif()
-
-# `shadeproof-faulty` (comparisons/cli/CMakeLists.txt) links every library of the command line,
-# some defined after this folder, and its test (tests/faults) must be registered where
-# testing is enabled: both files are included at the end of the top-level directory. Each
-# guards against a second inclusion, so a parent folder may add them directly instead.
-if(TARGET shadeproof_harness_faulty)
-  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL
-    include "${PROJECT_SOURCE_DIR}/comparisons/cli/CMakeLists.txt")
-  if(SHADEPROOF_BUILD_TESTS)
-    cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL
-      include "${PROJECT_SOURCE_DIR}/tests/faults/CMakeLists.txt")
-  endif()
-endif()

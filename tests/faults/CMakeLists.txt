@@ -1,7 +1,6 @@
 # tests/faults: the standard suite's gate catches every fault injected into the fast path
-# (fast/src/faults.hpp) and passes the clean build. Included at the end of the top-level
-# directory (comparisons/harness/CMakeLists.txt) or added as a folder; a second time does
-# nothing. Paths are relative to this file, not to the including directory.
+# (fast/src/faults.hpp) and passes the clean build. Added by tests/CMakeLists.txt; a second
+# inclusion does nothing. Paths are relative to this file, not to the including directory.
 if(TARGET faults_tests OR NOT TARGET shadeproof_harness_faulty)
   return()
 endif()
