@@ -310,25 +310,40 @@ HWY_INLINE VF<D> SinSquared(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH) {
 }
 
 // Beckmann's distribution D = exp(−tan²α/m²)/(π m² cos⁴α), cos α = N·H, m the roughness in
-// (0, 1]. Accurate: in the log domain, exp(−tan²α/m² − 4 ln cos α)/(π m²), which stays
-// finite as cos α → 0 (the direct form is 0·∞ there): ≤ 4 + 5·tan²α/m² ulp (the exponent's
-// absolute error becomes the result's relative error: tan²α carries the roundings of sin²α,
-// cos²α and the quotient, 1/m² two more, the FMA one: ~4.5 u·tan²α/m²; 2.8 u·tan²α/m²
-// measured at tan²α/m² = 82). Fast: the direct form. cos α ≤ 0 gives 0.
+// (0, 1]. Accurate: from t = tan²α = sin2/NoH² alone, with 1/cos⁴α = (1 + t)²:
+// D = exp(−t/m² + 2 log1p(t))/(π m²), the exponent kept as an unevaluated sum (its product's
+// and its sum's rounding errors, TwoSum and the two-product, added back after exp). Since only
+// the ratio sin2/NoH² enters, NoH and sin2 may be N·H and |N × H|² of vectors of any length
+// (the same ones): the lengths' rounding errors cancel, where cos⁴α = NoH⁴ of rounded unit
+// vectors would carry four times theirs, and the exponent (up to ~80 where D is visible at
+// m = 0.1) would turn a 1-ulp error of its rounded value into ~40 ulp of D. Bound: ≤ 4 +
+// 2.5·t/m² ulp (the relative error of t, ≤ 2.5 ulp given sin2 and NoH, times t/m²; 1/m² is
+// rounded once from double). Fast: the direct form, NoH the cosine of unit vectors.
+// NoH ≤ 0 gives 0.
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> BeckmannD(D d, VF<D> NoH, VF<D> sin2, float m) {
   const VF<D> zero = hn::Zero(d);
   const auto front = hn::Gt(NoH, zero);
   const VF<D> c = hn::IfThenElse(front, NoH, hn::Set(d, 1.0f));
   const VF<D> c2 = hn::Mul(c, c);
-  const float inv_m2 = 1.0f / (m * m);
   const float inv_pi_m2 = static_cast<float>(1.0 / (3.14159265358979323846 * static_cast<double>(m) * static_cast<double>(m)));
   const VF<D> tan2 = hn::Div(sin2, c2);
   if constexpr (kAccurate) {
-    const VF<D> exponent = hn::MulAdd(hn::Set(d, -4.0f), hn::Log(d, c),
-                                      hn::Mul(hn::Set(d, -inv_m2), tan2));
-    return hn::IfThenElseZero(front, hn::Mul(hn::Exp(d, exponent), hn::Set(d, inv_pi_m2)));
+    // −1/m² rounded once (from double): the exponent's relative error is D's absolute one.
+    const VF<D> neg_inv_m2 = hn::Set(d, static_cast<float>(-1.0 / (static_cast<double>(m) * static_cast<double>(m))));
+    // t is capped at 2³⁰ (exp(−2³⁰) = 0 in float) so that t = ∞ (NoH² below the normals)
+    // gives 0, not the NaN of the error terms' ∞ − ∞.
+    const VF<D> t = hn::Min(tan2, hn::Set(d, 1073741824.0f));
+    const VF<D> p = hn::Mul(neg_inv_m2, t);
+    const VF<D> p_err = ProductError<D>(neg_inv_m2, t, p);
+    const VF<D> l = hn::Log1p(d, t);
+    const VF<D> q = hn::Add(l, l);  // exact
+    const VF<D> s = hn::Add(p, q);
+    const VF<D> s_err = hn::Add(TwoSumError<D>(p, q, s), p_err);
+    const VF<D> e = hn::Exp(d, s);
+    return hn::IfThenElseZero(front, hn::Mul(hn::MulAdd(e, s_err, e), hn::Set(d, inv_pi_m2)));
   } else {
+    const float inv_m2 = 1.0f / (m * m);
     const VF<D> e = hn::Exp(d, hn::Mul(hn::Set(d, -inv_m2), tan2));
     return hn::IfThenElseZero(
         front, hn::Mul(hn::Mul(e, hn::Set(d, inv_pi_m2)), Reciprocal<false>(d, hn::Mul(c2, c2))));
@@ -336,16 +351,27 @@ HWY_INLINE VF<D> BeckmannD(D d, VF<D> NoH, VF<D> sin2, float m) {
 }
 
 // GGX (Trowbridge–Reitz) distribution D = α²/(π((N·H)²(α² − 1) + 1)²), α = roughness in
-// (0, 1]. The bracket is written (N·H)²α² + sin²α (equal, with no cancellation as α → 0):
-// ≤ 6 ulp given sin²α. N·H ≤ 0 gives 0.
+// (0, 1]. Accurate: the bracket over |N|²|H|² = (N·H)² + |N × H|² (Lagrange's identity),
+// D = (α²/π)·(((N·H)² + sin2)/((N·H)²α² + sin2))², sums of positive terms only: NoH and
+// sin2 may be N·H and |N × H|² of vectors of any length (the same ones), whose lengths'
+// rounding errors then cancel (of rounded unit vectors they would enter D four times):
+// ≤ 6 ulp given NoH and sin2. Fast: the bracket (N·H)²α² + sin²α of unit vectors (no
+// cancellation as α → 0), ≤ 6 ulp given sin²α. N·H ≤ 0 gives 0.
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> GgxD(D d, VF<D> NoH, VF<D> sin2, float alpha) {
   const float a2 = alpha * alpha;
-  const VF<D> bracket = hn::MulAdd(hn::Mul(NoH, NoH), hn::Set(d, a2), sin2);
-  const VF<D> denom = hn::Mul(bracket, bracket);
-  const float a2_over_pi = static_cast<float>(static_cast<double>(a2) / 3.14159265358979323846);
-  return hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)),
-                            hn::Mul(hn::Set(d, a2_over_pi), Reciprocal<kAccurate>(d, denom)));
+  const VF<D> c2 = hn::Mul(NoH, NoH);
+  const VF<D> bracket = hn::MulAdd(c2, hn::Set(d, a2), sin2);
+  // α²/π from α in double, rounded once (α² rounded in float enters only the bracket).
+  const float a2_over_pi = static_cast<float>(static_cast<double>(alpha) * static_cast<double>(alpha) / 3.14159265358979323846);
+  const auto front = hn::Gt(NoH, hn::Zero(d));
+  if constexpr (kAccurate) {
+    const VF<D> ratio = hn::Div(hn::Add(c2, sin2), bracket);
+    return hn::IfThenElseZero(front, hn::Mul(hn::Set(d, a2_over_pi), hn::Mul(ratio, ratio)));
+  } else {
+    const VF<D> denom = hn::Mul(bracket, bracket);
+    return hn::IfThenElseZero(front, hn::Mul(hn::Set(d, a2_over_pi), Reciprocal<false>(d, denom)));
+  }
 }
 
 // Cook–Torrance geometric attenuation G = min(1, 2(N·H)(N·V)/(V·H), 2(N·H)(N·L)/(V·H)).

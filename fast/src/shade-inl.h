@@ -64,14 +64,20 @@ HWY_INLINE V3<D> SkyColour(D d, const Sky& sky, const V3<D>& dir) {
 }
 
 // Cook–Torrance's specular factor D·G·F/(4(N·L)(N·V))·(N·L) = D·G·F/(4 N·V), per channel.
+// Accurate: D from N·(L + V) and |N × (L + V)|², the half vector before its normalisation
+// (BeckmannD and GgxD depend only on the angle there): H's rounded length would otherwise
+// enter D through cos⁴α, and its second rounding tilt the highlight.
 template <SpecKind kSpec, bool kAccurate, class D>
 HWY_INLINE V3<D> CookTorranceSpecular(D d, const DrawParams& p, const V3<D>& N, const V3<D>& H,
-                                      VF<D> NoH, VF<D> NoV, VF<D> NoL, VF<D> VoH) {
-  const VF<D> sin2 = SinSquared<kAccurate>(d, N, H, NoH);
+                                      const V3<D>& L_plus_V, VF<D> NoH, VF<D> NoV, VF<D> NoL,
+                                      VF<D> VoH) {
+  const VF<D> NoHd = kAccurate ? DotCompensated<D>(N, L_plus_V) : NoH;
+  const VF<D> sin2 = kAccurate ? SinSquared<true>(d, N, L_plus_V, NoHd)
+                               : SinSquared<false>(d, N, H, NoH);
   constexpr bool kGgx = kSpec == SpecKind::ct_ggx_schlick || kSpec == SpecKind::ct_ggx_exact;
   constexpr bool kExact = kSpec == SpecKind::ct_beckmann_exact || kSpec == SpecKind::ct_ggx_exact;
-  const VF<D> D_ = kGgx ? GgxD<kAccurate>(d, NoH, sin2, p.roughness)
-                        : BeckmannD<kAccurate>(d, NoH, sin2, p.roughness);
+  const VF<D> D_ = kGgx ? GgxD<kAccurate>(d, NoHd, sin2, p.roughness)
+                        : BeckmannD<kAccurate>(d, NoHd, sin2, p.roughness);
   const VF<D> G = CookTorranceG<kAccurate>(d, NoH, NoV, NoL, VoH);
   const VF<D> dg = hn::Mul(hn::Mul(D_, G), Reciprocal<kAccurate>(d, hn::Mul(hn::Set(d, 4.0f), NoV)));
   V3<D> F;
@@ -99,7 +105,8 @@ HWY_INLINE V3<D> Specular(D d, const DrawParams& p, const V3<D>& N, const V3<D>&
     const VF<D> s = PhongSpecular<kAccurate>(d, R, V, p.shininess);
     return {s, s, s};
   } else {
-    V3<D> H = Normalize<kAccurate>(d, Add3<D>(L, V));
+    const V3<D> L_plus_V = Add3<D>(L, V);
+    V3<D> H = Normalize<kAccurate>(d, L_plus_V);
     if (SHADEPROOF_FAULT(kHalfwayUnnormalised)) H = Add3<D>(L, V);  // H = L + V
     const VF<D> NoH = Dot<D>(N, H);
     if constexpr (kSpec == SpecKind::blinn) {
@@ -108,7 +115,8 @@ HWY_INLINE V3<D> Specular(D d, const DrawParams& p, const V3<D>& N, const V3<D>&
       return {s, s, s};
     } else {
       const VF<D> VoH = Dot<D>(V, H);
-      const V3<D> s = CookTorranceSpecular<kSpec, kAccurate>(d, p, N, H, NoH, NoV, NoL, VoH);
+      const V3<D> s =
+          CookTorranceSpecular<kSpec, kAccurate>(d, p, N, H, L_plus_V, NoH, NoV, NoL, VoH);
       const auto front = hn::Gt(NoV, hn::Zero(d));
       return {hn::IfThenElseZero(front, s.x), hn::IfThenElseZero(front, s.y),
               hn::IfThenElseZero(front, s.z)};
