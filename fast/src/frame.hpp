@@ -174,6 +174,14 @@ struct Frame {
 Frame prepare_frame(const model::Scene& scene, Mode mode);
 // The same into an existing frame, whose vectors keep their capacity (Workspace).
 void prepare_frame(const model::Scene& scene, Mode mode, Frame& frame);
+// frame_setup.cpp: the lecture's face normal n = (p1 − p0)×(p2 − p0)/|…| of a triangle
+// (eye-relative), in double; rounded once to float where it becomes a shading attribute.
+// Finite points: each component of e1 × e2 (e = p − p0, each difference rounded at most
+// once) is within 4·2⁻⁵³·|e1||e2| of the exact one, so n is within 8√3·2⁻⁵³·κ of the exact
+// unit normal, κ = |e1||e2|/|e1 × e2|, and within ½ ulp + 2⁻²⁶·κ ulp of 1 once rounded to
+// float. A degenerate triangle (e1 × e2 = 0) gives 0 (Eigen's normalized), a non-finite
+// point NaN.
+model::Vec3 face_normal(const model::Vec3& p0, const model::Vec3& p1, const model::Vec3& p2);
 // normals.cpp: the lecture's vertex normals n = Σnᵢ/|Σnᵢ| (average, area, angle weights).
 std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
                                         const model::Mesh& mesh, model::VertexWeighting w);

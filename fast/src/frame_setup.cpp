@@ -93,10 +93,14 @@ DrawParams draw_params(const model::Scene& scene, const model::Material& m,
   return p;
 }
 
-// The lecture's face normal n = (p1 − p0)×(p2 − p0)/|…| of a world-space triangle.
-Vec3 face_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+}  // namespace
+
+// Declared in frame.hpp (its contract there).
+model::Vec3 face_normal(const model::Vec3& p0, const model::Vec3& p1, const model::Vec3& p2) {
   return (p1 - p0).cross(p2 - p0).normalized();
 }
+
+namespace {
 
 // The vertices as shaded are eye-relative, P − eye, formed in double and rounded once: the
 // float32 shading then sees small numbers near the viewer however far the scene is from the

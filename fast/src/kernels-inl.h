@@ -119,6 +119,28 @@ HWY_INLINE VF<D> DotCompensated(const V3<D>& a, const V3<D>& b) {
   return hn::Add(s2, err);
 }
 
+// Barycentric interpolation a = b0·a0 + b1·a1 + b2·a2 (Gouraud's colours, Phong's normal
+// components), as b0·a0 + (b1·a1 + b2·a2) with two MulAdds: fused where the target has an
+// FMA, two roundings each otherwise (HWY_NATIVE_FMA = 0), so at most three roundings of
+// partial sums of |bᵢaᵢ|: error ≤ 3u·Σ|bᵢaᵢ|, i.e. ≤ 3κ ulp of a with κ = Σ|bᵢaᵢ|/|Σbᵢaᵢ|
+// (u = 2⁻²⁴), both modes. Finite inputs, no overflow; no special cases (a NaN propagates).
+template <class D>
+HWY_INLINE VF<D> BarycentricLerp(VF<D> b0, VF<D> b1, VF<D> b2, VF<D> a0, VF<D> a1, VF<D> a2) {
+  return hn::MulAdd(b0, a0, hn::MulAdd(b1, a1, hn::Mul(b2, a2)));
+}
+
+// Perspective-correct weights b′ᵢ = (bᵢ/wᵢ)/Σⱼ(bⱼ/wⱼ), from qᵢ = bᵢ/wᵢ and q_sum = Σⱼ qⱼ
+// as the rasterizer's planes give them: b′ᵢ = qᵢ·(1/q_sum), the reciprocal correctly
+// rounded in both modes (it is also the depth w, whose bits coverage must not depend on)
+// and shared by the three weights. Given qᵢ and q_sum: ≤ 1.5 ulp of qᵢ/q_sum per weight
+// (0.5 for the product, < 1 for the reciprocal's rounding). qᵢ ≥ 0, q_sum > 0 finite, with
+// 1/q_sum and the products normal; q_sum = 0 gives ∞·qᵢ (NaN at qᵢ = 0).
+template <class D>
+HWY_INLINE void PerspectiveWeights(D d, VF<D> q0, VF<D> q1, VF<D> q2, VF<D> q_sum, VF<D>* b) {
+  const VF<D> w = hn::Div(hn::Set(d, 1.0f), q_sum);
+  b[0] = hn::Mul(q0, w), b[1] = hn::Mul(q1, w), b[2] = hn::Mul(q2, w);
+}
+
 // a × b. Accurate: each component by DifferenceOfProducts (max 1.5 ulp); fast: one FMA
 // (unbounded relative error where the component cancels).
 template <bool kAccurate, class D>

@@ -127,7 +127,6 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
   const std::size_t N = hn::Lanes(d);
   const auto iota = hn::Iota(d, 0.0f);
   const auto iota_i = hn::Iota(di, 0);
-  const auto one = hn::Set(d, 1.0f);
   std::uint32_t queued_draw = 0;
   for (const std::uint32_t index : bin) {
     const Triangle& tri = f.triangles[index];
@@ -156,13 +155,14 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
       if (affine) {
         for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, screen[i], x, y, lo, iota);
       } else {
-        const auto w = hn::Div(one, PlaneAt(d, q_sum, x, y, lo, iota));
-        for (int i = 0; i < 3; ++i) b[i] = hn::Mul(PlaneAt(d, tri.q[i], x, y, lo, iota), w);
+        PerspectiveWeights(d, PlaneAt(d, tri.q[0], x, y, lo, iota),
+                           PlaneAt(d, tri.q[1], x, y, lo, iota),
+                           PlaneAt(d, tri.q[2], x, y, lo, iota),
+                           PlaneAt(d, q_sum, x, y, lo, iota), b);
       }
       auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
-        return hn::MulAdd(b[0], hn::Set(d, v[0]),
-                          hn::MulAdd(b[1], hn::Set(d, v[stride]),
-                                     hn::Mul(b[2], hn::Set(d, v[2 * stride]))));
+        return BarycentricLerp<D>(b[0], b[1], b[2], hn::Set(d, v[0]), hn::Set(d, v[stride]),
+                                  hn::Set(d, v[2 * stride]));
       };
       switch (draw.shading) {
         case model::Shading::flat:

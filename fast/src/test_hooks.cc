@@ -59,6 +59,28 @@ void EvaluateMode(hooks::Formula f, std::size_t n, const float* const* in, float
         put3(RefractView(d, N, V, Dot<D>(N, V), p[0]));
         break;
       }
+      case Formula::barycentric_lerp:
+        put(0, BarycentricLerp<D>(at(0), at(1), at(2), at(3), at(4), at(5)));
+        break;
+      case Formula::perspective_weights: {
+        VF<D> b[3];
+        PerspectiveWeights(d, at(0), at(1), at(2), at(3), b);
+        put(0, b[0]), put(1, b[1]), put(2, b[2]);
+        break;
+      }
+      case Formula::phong_normal: {
+        // As ShadingPass forms it (the normal n0 itself where the three are equal, else the
+        // sum by BarycentricLerp per component) and ShadePoints renormalises it.
+        const V3<D> n0 = v3(3), n1 = v3(6), n2 = v3(9);
+        const auto same = hn::And(hn::And(hn::Eq(n0.x, n1.x), hn::Eq(n0.x, n2.x)),
+                                  hn::And(hn::And(hn::Eq(n0.y, n1.y), hn::Eq(n0.y, n2.y)),
+                                          hn::And(hn::Eq(n0.z, n1.z), hn::Eq(n0.z, n2.z))));
+        const V3<D> sum = {BarycentricLerp<D>(at(0), at(1), at(2), n0.x, n1.x, n2.x),
+                           BarycentricLerp<D>(at(0), at(1), at(2), n0.y, n1.y, n2.y),
+                           BarycentricLerp<D>(at(0), at(1), at(2), n0.z, n1.z, n2.z)};
+        put3(Normalize<kA>(d, Select3<D>(same, n0, sum)));
+        break;
+      }
     }
   }
 }
@@ -106,6 +128,9 @@ const std::vector<FormulaInfo>& formulas() {
       {Formula::attenuation, "attenuation", 1, 1, 4, 2.5, 3.5},
       {Formula::reflect_view, "reflect_view", 6, 3, 0, 2, 2},
       {Formula::refract_view, "refract_view", 6, 3, 1, 4, 4},
+      {Formula::barycentric_lerp, "barycentric_lerp", 6, 1, 0, -1, -1},
+      {Formula::perspective_weights, "perspective_weights", 4, 3, 0, 1.5, 1.5},
+      {Formula::phong_normal, "phong_normal", 12, 3, 0, -1, -1},
   };
   return table;
 }
@@ -152,6 +177,10 @@ void evaluate(Formula formula, Target target, Mode mode, std::size_t n, const fl
 std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
                                         const model::Mesh& mesh, model::VertexWeighting weighting) {
   return detail::vertex_normals(world_positions, mesh, weighting);
+}
+
+model::Vec3 face_normal(const model::Vec3& p0, const model::Vec3& p1, const model::Vec3& p2) {
+  return detail::face_normal(p0, p1, p2);
 }
 
 void shade(const model::Scene& scene, Target target, Mode mode, const float P[3],

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <functional>
 #include <random>
+#include <vector>
 
 namespace shadeproof::fast::testing {
 namespace {
@@ -142,7 +143,68 @@ TEST_P(HooksTest, ShadeOfANonFiniteNormalIsNaN) {
     }
 }
 
+// One point of `formula` (inputs x, outputs y) on the test's target.
+void evaluate_one(Formula formula, Target target, Mode mode, const std::vector<float>& x,
+                  std::vector<float>& y) {
+  std::vector<const float*> in;
+  for (const float& v : x) in.push_back(&v);
+  std::vector<float*> out;
+  for (float& v : y) out.push_back(&v);
+  hooks::evaluate(formula, target, mode, 1, in.data(), out.data());
+}
+
+// Σ bᵢaᵢ of products and partial sums that are all exact: the exact value, in both modes.
+TEST_P(HooksTest, BarycentricLerpOfExactTermsIsExact) {
+  for (Mode mode : {Mode::accurate, Mode::fast}) {
+    std::vector<float> y(1);
+    evaluate_one(Formula::barycentric_lerp, GetParam(), mode, {0.25f, 0.5f, 0.25f, 4, 8, -2}, y);
+    EXPECT_EQ(y[0], 4.5f);
+    evaluate_one(Formula::barycentric_lerp, GetParam(), mode, {0.25f, 0.5f, 0.25f, 4, NAN, -2}, y);
+    EXPECT_TRUE(std::isnan(y[0]));
+  }
+}
+
+// b′ᵢ = qᵢ·(1/Σq) with Σq a power of two: every weight exact.
+TEST_P(HooksTest, PerspectiveWeightsOverAPowerOfTwoAreExact) {
+  for (Mode mode : {Mode::accurate, Mode::fast}) {
+    std::vector<float> b(3);
+    evaluate_one(Formula::perspective_weights, GetParam(), mode, {1, 2, 5, 8}, b);
+    EXPECT_EQ(b, (std::vector<float>{0.125f, 0.25f, 0.625f}));
+    evaluate_one(Formula::perspective_weights, GetParam(), mode, {3, 0, 1, 4}, b);
+    EXPECT_EQ(b, (std::vector<float>{0.75f, 0, 0.25f}));
+  }
+}
+
+// Three equal normals give the normal itself, renormalised (as the normalize hook does it, bit
+// for bit); collinear ones whose sum is exactly (0, 0, 1) give (0, 0, 1) in accurate mode.
+TEST_P(HooksTest, PhongNormalOfEqualAndCollinearNormals) {
+  for (Mode mode : {Mode::accurate, Mode::fast}) {
+    std::vector<float> n(3), unit(3);
+    evaluate_one(Formula::phong_normal, GetParam(), mode,
+                 {0.1f, 0.2f, 0.7f, 0.6f, 0, 0.8f, 0.6f, 0, 0.8f, 0.6f, 0, 0.8f}, n);
+    evaluate_one(Formula::normalize, GetParam(), mode, {0.6f, 0, 0.8f}, unit);
+    EXPECT_EQ(n, unit) << "mode " << int(mode);
+    evaluate_one(Formula::phong_normal, GetParam(), mode,
+                 {0.5f, 0.25f, 0.25f, 0, 0, 1, 0, 0, 0.5f, 0, 0, 1.5f}, n);
+    EXPECT_EQ(n[0], 0.0f);
+    EXPECT_EQ(n[1], 0.0f);
+    if (mode == Mode::accurate) {
+      EXPECT_EQ(n[2], 1.0f);
+    }
+  }
+}
+
 SHADEPROOF_INSTANTIATE_FOR_TARGETS(HooksTest);
+
+// hooks::face_normal is the fast path's own: (p1 − p0)×(p2 − p0)/|…| in double, so the unit
+// axis for a right triangle in a coordinate plane, its opposite when the winding is reversed,
+// and 0 for a degenerate triangle.
+TEST(Hooks, FaceNormalOfRightAndDegenerateTriangles) {
+  const model::Vec3 p0(1, 1, 1), p1(3, 1, 1), p2(1, 4, 1);
+  EXPECT_EQ(hooks::face_normal(p0, p1, p2), model::Vec3(0, 0, 1));
+  EXPECT_EQ(hooks::face_normal(p0, p2, p1), model::Vec3(0, 0, -1));
+  EXPECT_EQ(hooks::face_normal(p0, p1, model::Vec3(5, 1, 1)), model::Vec3(0, 0, 0));
+}
 
 // hooks::vertex_normals is the fast path's own vertex normal: a flat square fan around a
 // vertex has the normal of its plane, with every weighting.

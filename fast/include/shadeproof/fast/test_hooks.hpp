@@ -28,6 +28,9 @@ enum class Formula {
   attenuation,             // in: d; k0, k1, k2, max   out: f_att
   reflect_view,            // in: N (3), V (3)         out: R_v (3)
   refract_view,            // in: N (3), V (3); η      out: T_v (3)
+  barycentric_lerp,        // in: b0, b1, b2, a0, a1, a2          out: Σ bᵢ·aᵢ
+  perspective_weights,     // in: q0, q1, q2, q_sum (qᵢ = bᵢ/wᵢ)  out: b′ᵢ = qᵢ/q_sum (3)
+  phong_normal,            // in: b0, b1, b2, n0 (3), n1 (3), n2 (3)  out: Σbᵢnᵢ/|…| (3)
 };
 
 struct FormulaInfo {
@@ -52,6 +55,9 @@ void evaluate(Formula formula, Target target, Mode mode, std::size_t n, const fl
 // lecture's n = Σnᵢ/|Σnᵢ| with the object's weighting, one per mesh vertex.
 std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
                                         const model::Mesh& mesh, model::VertexWeighting weighting);
+
+// The fast path's face normal (frame_setup.cpp, in double) of the triangle (p0, p1, p2).
+model::Vec3 face_normal(const model::Vec3& p0, const model::Vec3& p1, const model::Vec3& p2);
 
 // The fast path's shading of one point P (world space) with normal N under `scene`'s lights,
 // viewer and the material of its object 0: the frame's own parameters (prepare_frame: the
