@@ -44,7 +44,9 @@ TEST_P(FormulaContracts, HoldOverTheCatalogue) {
   for (const char* name : {"normalize", "reflect", "refract_T", "phong_specular", "blinn_specular",
                            "attenuation_inverse_square", "attenuation_polynomial",
                            "attenuation_clamped", "beckmann_D", "ggx_D", "cook_torrance_G",
-                           "fresnel_schlick", "fresnel_exact"})
+                           "fresnel_schlick", "fresnel_exact", "face_normal",
+                           "barycentric_interpolation", "perspective_weights",
+                           "phong_normal_interpolation"})
     EXPECT_TRUE(formulas.count(name)) << name;
   EXPECT_GT(checked, 5000u);
 }

@@ -124,7 +124,9 @@ TEST(FormulasReport, FastPathVariantsAppearWhereTheHookHasTheFormula) {
   for (const std::string& v : r.variants) {
     if (v.rfind("fast_", 0) != 0) continue;
     EXPECT_NE(row("phong_specular", "random n=1000", v), nullptr) << v;
-    EXPECT_EQ(row("face_normal", "random", v), nullptr) << v;
+    EXPECT_NE(row("face_normal", "random", v), nullptr) << v;
+    EXPECT_NE(row("perspective_weights", "random w in [1, 100]", v), nullptr) << v;
+    EXPECT_EQ(row("gouraud_scanline", "random", v), nullptr) << v;
   }
   // At TIR the fast path returns R_v, the lecture's T is 0: those points are excluded.
   const Measurement* tir = row("refract_T", "near TIR eta=1/1.5", "fast_accurate_scalar");

@@ -96,6 +96,17 @@ void offset_triangle(Rng& rng, float* in, double offset, double size) {
                                                  rng.uniform(-1, 1)));
 }
 
+#if SHADEPROOF_HAVE_FAST
+// The fast path forms the face normal in double (frame_setup.cpp) and rounds it once to the
+// kernels' float: the same rounding here.
+void fast_face_normal(int, int, const float* in, const float*, float* out) {
+  const model::Vec3 n = fast::hooks::face_normal(model::Vec3(in[0], in[1], in[2]),
+                                                 model::Vec3(in[3], in[4], in[5]),
+                                                 model::Vec3(in[6], in[7], in[8]));
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<float>(n[k]);
+}
+#endif
+
 }  // namespace
 
 std::vector<FormulaDef> geometry_formulas() {
@@ -103,6 +114,9 @@ std::vector<FormulaDef> geometry_formulas() {
   {
     auto d = define<FaceNormal>("face_normal", "Face Normal: n = (p1−p0)×(p2−p0)/|…|", 9, 3,
                                 "p0, p1, p2", "n");
+#if SHADEPROOF_HAVE_FAST
+    d.fast.point = fast_face_normal;
+#endif
     d.sets.push_back({"random", {}, [](Rng& rng, float* in) { offset_triangle(rng, in, 0, 1); }});
     d.sets.push_back({"sliver (p2 1e-4 off the edge p0p1)", {}, [](Rng& rng, float* in) {
                         const Eigen::Vector3d a = random_unit(rng), b = random_unit(rng);

@@ -1,6 +1,7 @@
 // The catalogue's interpolation across a triangle: Gouraud's scanline, the barycentric
-// (affine) sum, perspective-correct weights and Phong's renormalised normal. The fast path
-// computes none of them as a function of its own (see no_hook_reasons).
+// (affine) sum, perspective-correct weights and Phong's renormalised normal. The fast path's
+// own: BarycentricLerp, PerspectiveWeights and (Phong) BarycentricLerp then Normalize
+// (kernels-inl.h, through the hook); it has no scanline formula (see no_hook_reasons).
 #include "inputs.hpp"
 
 #include "shadeproof/formulas/interpolation.hpp"
@@ -39,6 +40,25 @@ struct PhongNormal {  // in: b0 b1 b2 n0 n1 n2
   }
 };
 
+#if SHADEPROOF_HAVE_FAST
+using F = fast::hooks::Formula;
+
+// The rasterizer's inputs to PerspectiveWeights: the planes qᵢ = bᵢ/wᵢ and Σq, each
+// evaluated in double and rounded once (raster-inl.h PlaneAt); here from the exact
+// quotients, their sum in double.
+void adapt_perspective(const float* in, const float*, float* h, float*) {
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double q = double(in[k]) / double(in[3 + k]);
+    h[k] = float(q);
+    sum += q;
+  }
+  h[3] = float(sum);
+}
+
+void copy_inputs(int n, const float* in, float* h) { std::copy(in, in + n, h); }
+#endif
+
 // Barycentric weights uniform on the triangle (b0 + b1 + b2 = 1 up to the float rounding).
 void random_weights(Rng& rng, float* b) {
   const double u = rng.uniform(), v = rng.uniform();
@@ -54,6 +74,9 @@ std::vector<FormulaDef> interpolation_formulas() {
     auto d = define<PerspectiveWeights>("perspective_weights",
                                         "Perspective-correct: b_i' = (b_i/w_i)/Σ b_j/w_j", 6, 3,
                                         "b0, b1, b2, w0, w1, w2", "b0', b1', b2'");
+#if SHADEPROOF_HAVE_FAST
+    d.fast = hooked(hook_id(F::perspective_weights), 4, 3, adapt_perspective, nullptr);
+#endif
     auto weights = [](double wlo, double whi) {
       return [wlo, whi](Rng& rng, float* in) {
         const double u = rng.uniform(), v = rng.uniform();
@@ -99,6 +122,11 @@ std::vector<FormulaDef> interpolation_formulas() {
   {
     auto d = define<Barycentric>("barycentric_interpolation", "Barycentric: a = b0·a0 + b1·a1 + b2·a2",
                                  6, 1, "b0, b1, b2, a0, a1, a2", "a");
+#if SHADEPROOF_HAVE_FAST
+    d.fast = hooked(hook_id(F::barycentric_lerp), 6, 1,
+                    [](const float* in, const float*, float* h, float*) { copy_inputs(6, in, h); },
+                    nullptr);
+#endif
     auto attributes = [](double base, double spread) {
       return [=](Rng& rng, float* in) {
         random_weights(rng, in);
@@ -127,6 +155,11 @@ std::vector<FormulaDef> interpolation_formulas() {
     auto d = define<PhongNormal>("phong_normal_interpolation",
                                  "Phong shading: n = (b0·n0 + b1·n1 + b2·n2)/|…|", 12, 3,
                                  "b0, b1, b2, n0, n1, n2", "n");
+#if SHADEPROOF_HAVE_FAST
+    d.fast = hooked(hook_id(F::phong_normal), 12, 3,
+                    [](const float* in, const float*, float* h, float*) { copy_inputs(12, in, h); },
+                    nullptr);
+#endif
     d.sets.push_back({"random (normals within 60°)", {}, [](Rng& rng, float* in) {
                         random_weights(rng, in);
                         const Eigen::Vector3d n = random_unit(rng);
@@ -155,16 +188,12 @@ std::vector<FormulaDef> interpolation_formulas() {
 
 const std::vector<NoHook>& no_hook_reasons() {
   static const std::vector<NoHook> reasons = {
-      {"face_normal", "formed in double in frame_setup.cpp (a function local to that file), then rounded once"},
       {"refract_cos_t", "not a function of its own: RefractView (kernels-inl.h) forms √k inside T_v"},
       {"ambient", "formed in double at frame set-up (frame_setup.cpp) and rounded once: no float32 formula"},
       {"lambert", "max(N·L, 0) is exact given N·L; N·L itself is measured inside the shading hooks"},
       {"blinn_halfway", "not a function of its own: Normalize(L + V) inside Specular (shade-inl.h)"},
       {"sphere_normal", "the fast rasterizer draws no analytic sphere (prepare_frame: NotExpressible)"},
       {"gouraud_scanline", "the fast path interpolates with plane equations (barycentrics), never the scanline formula"},
-      {"barycentric_interpolation", "a lambda inside ShadingPass (raster-inl.h), not a callable kernel"},
-      {"perspective_weights", "inline in ShadingPass (raster-inl.h): q_i·(1/Σq) from plane values, not a callable kernel"},
-      {"phong_normal_interpolation", "the sum is a lambda inside ShadingPass (raster-inl.h); its Normalize is hooked as normalize"},
   };
   return reasons;
 }

@@ -87,6 +87,67 @@ Contract contract_for(const std::string& name) {
       const double kappa = std::max(1.0, (std::abs(cc) + std::abs(1 - cc * cc)) / (eta2 * std::abs(r)));
       return fixed(F::refract_view, accurate) * kappa;
     };
+  } else if (name == "face_normal") {
+    // In double, rounded once (frame.hpp): ≤ ½ ulp of 1 for the rounding plus the double
+    // error 8√3·2⁻⁵³·κ (< 2⁻²⁶·κ ulp of 1) per component, κ = |e1||e2|/|e1 × e2|. Finite
+    // points of a non-degenerate triangle (κ ≤ 2⁴⁰).
+    c.absolute = true;
+    c.kappa = "κ = |e1||e2|/|e1 × e2|, e = p − p0 (frame.hpp face_normal)";
+    c.bound = [](const float* in, const float*, bool) {
+      if (!finite(in, 9)) return kOutside;
+      const Eigen::Vector3d p0(in[0], in[1], in[2]), p1(in[3], in[4], in[5]), p2(in[6], in[7], in[8]);
+      const Eigen::Vector3d e1 = p1 - p0, e2 = p2 - p0;
+      const double area = e1.cross(e2).norm();
+      const double kappa = e1.norm() * e2.norm() / area;
+      if (!(area > 0) || !(kappa <= 0x1p40)) return kOutside;
+      return 0.5 + 0x1p-26 * kappa;
+    };
+  } else if (name == "barycentric_interpolation") {
+    // BarycentricLerp: ≤ 3κ ulp, κ = Σ|bᵢaᵢ|/|Σbᵢaᵢ|; finite inputs, a non-zero sum.
+    c.kappa = "κ = Σ|b_i a_i|/|Σ b_i a_i| (kernels-inl.h BarycentricLerp)";
+    c.bound = [](const float* in, const float*, bool) {
+      if (!finite(in, 6)) return kOutside;
+      double sum = 0, abs_sum = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double t = double(in[k]) * double(in[3 + k]);  // exact
+        sum += t, abs_sum += std::abs(t);
+      }
+      if (!(std::abs(sum) >= 0x1p-126)) return kOutside;
+      return 3 * std::max(1.0, abs_sum / std::abs(sum));
+    };
+  } else if (name == "perspective_weights") {
+    // PerspectiveWeights' ≤ 1.5 ulp given qᵢ and Σq, plus < 1 ulp each for their rounding
+    // (the rasterizer's planes, fast_variant's adaptation: qᵢ and Σq rounded once each).
+    // bᵢ ≥ 0, wᵢ > 0 finite, qᵢ zero or normal, Σq and 1/Σq normal.
+    c.bound = [](const float* in, const float*, bool accurate) {
+      if (!finite(in, 6)) return kOutside;
+      double sum = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (!(in[k] >= 0) || !(in[3 + k] > 0)) return kOutside;
+        const double q = double(in[k]) / double(in[3 + k]);
+        if (q != 0 && !(q >= 0x1p-126 && q < 0x1p127)) return kOutside;
+        sum += q;
+      }
+      if (!(sum > 0x1p-126 && sum < 0x1p126)) return kOutside;
+      return fixed(F::perspective_weights, accurate) + 2;
+    };
+  } else if (name == "phong_normal_interpolation") {
+    // Three BarycentricLerps (≤ 3u·Σbᵢ|nᵢ| each) tilt the unit Σbᵢnᵢ/|Σbᵢnᵢ| by at most
+    // 2·3u·Σbᵢ|nᵢ|/|Σbᵢnᵢ| = 3κ ulp of 1, then Normalize's own bound. Unit normals, bᵢ ≥ 0.
+    c.absolute = true;
+    c.kappa = "κ = Σ b_i|n_i|/|Σ b_i n_i| (3κ + Normalize's bound, ulp of 1)";
+    c.bound = [](const float* in, const float*, bool accurate) {
+      if (!finite(in, 12) || !unit(in + 3) || !unit(in + 6) || !unit(in + 9)) return kOutside;
+      double s[3] = {0, 0, 0}, weight = 0;
+      for (int i = 0; i < 3; ++i) {
+        if (!(in[i] >= 0)) return kOutside;
+        weight += double(in[i]) * std::sqrt(dot_double(in + 3 + 3 * i, in + 3 + 3 * i));
+        for (int k = 0; k < 3; ++k) s[k] += double(in[i]) * double(in[3 + 3 * i + k]);
+      }
+      const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+      if (!(len > 0x1p-60)) return kOutside;
+      return fixed(F::normalize, accurate) + 3 * std::max(1.0, weight / len);
+    };
   } else if (name == "phong_specular" || name == "blinn_specular") {
     c.kappa = "3 + 2|n ln x| + n·Δδ/(x·u), x = a·b, Δδ the error of δ = 1 − x (contracts.cpp)";
     c.bound = power_bound;
