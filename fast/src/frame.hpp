@@ -179,8 +179,11 @@ void prepare_frame(const model::Scene& scene, Mode mode, Frame& frame);
 // Finite points: each component of e1 × e2 (e = p − p0, each difference rounded at most
 // once) is within 4·2⁻⁵³·|e1||e2| of the exact one, so n is within 8√3·2⁻⁵³·κ of the exact
 // unit normal, κ = |e1||e2|/|e1 × e2|, and within ½ ulp + 2⁻²⁶·κ ulp of 1 once rounded to
-// float. A degenerate triangle (e1 × e2 = 0) gives 0 (Eigen's normalized), a non-finite
-// point NaN.
+// float. Special cases (Eigen's normalized leaves v as it is unless |v|² > 0): a degenerate
+// triangle (e1 × e2 = 0) gives 0 where the lecture's 0/0 is NaN; a non-finite point gives a
+// non-finite vector, the unnormalised cross product where |v|² is NaN (±inf components,
+// not NaN) — outside the contract; set-up drops such triangles (zero area, or a vertex
+// outside the guard band or NaN) before any pixel is shaded.
 model::Vec3 face_normal(const model::Vec3& p0, const model::Vec3& p1, const model::Vec3& p2);
 // normals.cpp: the lecture's vertex normals n = Σnᵢ/|Σnᵢ| (average, area, angle weights).
 std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
