@@ -7,6 +7,7 @@
 // total internal reflections it makes. Our lighting equation writes refract·trace(T_v) with
 // T_v := R_v at TIR, so each TIR costs the weight t once more (docs/conventions.md).
 #include "povray_test_util.hpp"
+#include "trace_util.hpp"
 
 #include <Eigen/Core>
 
@@ -16,32 +17,10 @@
 namespace shadeproof::povray::test {
 namespace {
 
-using V3 = Eigen::Vector3d;
-
 std::string number(double v) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.17g", v);
   return buffer;
-}
-
-std::string vec(const V3& v) {
-  char buffer[120];
-  std::snprintf(buffer, sizeof buffer, "<%.17g,%.17g,%.17g>", v.x(), v.y(), v.z());
-  return buffer;
-}
-
-// Centre-of-pixel ray direction (unnormalised) of camera_sdl(fov, w, h) at eye (0,0,5).
-V3 ray(int i, int j, int w, int h, double fov) {
-  const double t = std::tan(fov * std::numbers::pi / 360.0);
-  return {(2 * (i + 0.5) / w - 1) * t * w / h, (1 - 2 * (j + 0.5) / h) * t, -1};
-}
-
-// Snell: T = d/η + (cos θi/η − √k)·n, or none at total internal reflection (k < 0).
-std::optional<V3> refract(const V3& d, const V3& n, double eta) {
-  const double cos_i = -d.dot(n);
-  const double k = 1 - (1 - cos_i * cos_i) / (eta * eta);
-  if (k < 0) return std::nullopt;
-  return V3(d / eta + (cos_i / eta - std::sqrt(k)) * n);
 }
 
 TEST(PovrayTirFacts, TotalInternalReflectionIsWeightedOneNotTheTransmit) {

@@ -1,6 +1,7 @@
 // POV-Ray 3.7 facts about meshes and traced rays (docs/povray.md), each verified by a tiny
 // render of hand-written SDL against values computed here in closed form.
 #include "povray_test_util.hpp"
+#include "trace_util.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -11,20 +12,6 @@
 
 namespace shadeproof::povray::test {
 namespace {
-
-using V3 = Eigen::Vector3d;
-
-std::string vec(const V3& v) {
-  char buffer[120];
-  std::snprintf(buffer, sizeof buffer, "<%.17g,%.17g,%.17g>", v.x(), v.y(), v.z());
-  return buffer;
-}
-
-// Centre-of-pixel ray direction (unnormalised) of camera_sdl(fov, w, h) at eye (0,0,5).
-V3 ray(int i, int j, int w, int h, double fov) {
-  const double t = std::tan(fov * std::numbers::pi / 360.0);
-  return {(2 * (i + 0.5) / w - 1) * t * w / h, (1 - 2 * (j + 0.5) / h) * t, -1};
-}
 
 // One large triangle in z = 0 with given corner normals, white, diffuse 1, light at (1,2,3).
 const std::array<V3, 3> kCorners = {V3(-10, -10, 0), V3(10, -10, 0), V3(0, 10, 0)};
@@ -118,13 +105,6 @@ TEST(PovrayTraceFacts, MaxTraceLevelCountsHitsAndIsBlackAtTheLimit) {
 // Snell's law with T = −V/η − (cos θt − cos θi/η)·N at both faces of a glass wedge, total
 // internal reflection falling back to reflection (with full weight), checked through the
 // direction of the ray that finally leaves: the sky shows its direction d as ½ + d/2 in RGB.
-std::optional<V3> refract(const V3& d, const V3& n, double eta) {
-  const double cos_i = -d.dot(n);
-  const double k = 1 - (1 - cos_i * cos_i) / (eta * eta);
-  if (k < 0) return std::nullopt;
-  return V3(d / eta + (cos_i / eta - std::sqrt(k)) * n);
-}
-
 TEST(PovrayTraceFacts, RefractionFollowsSnellAndTotalInternalReflectionReflects) {
   SHADEPROOF_REQUIRE_POVRAY();
   const double eta = 1.5, alpha = 35 * std::numbers::pi / 180;
