@@ -14,6 +14,7 @@
 
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
+#include <cstdint>
 
 HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
@@ -261,17 +262,73 @@ HWY_INLINE VF<D> Lambert(D d, VF<D> NoL) {
   return hn::Max(NoL, hn::Zero(d));
 }
 
+// The largest exponent PowOneMinus raises to by squaring: integer n in [1, 2²⁰] (20 squarings
+// at most; the suite's shininesses are integers, up to 10⁵).
+inline constexpr float kMaxSquaringExponent = 1048576.0f;
+
+// xᵏ for an integer k ≥ 1 by binary exponentiation (repeated squaring), in the precision of x:
+// ⌊log₂k⌋ squarings and popcount(k) − 1 further products, branching on the scalar k's bits
+// (once per vector, the same for all lanes). With u the unit roundoff of x's type the relative
+// error is ≤ (k − 1)u to first order: x^(2ⁱ) carries (2ⁱ − 1)u after i squarings, and the
+// products of the set bits' powers add theirs and one u each. 0 and underflow give 0.
+template <class V>
+HWY_INLINE V PowBySquaring(V x, std::uint32_t k) {
+  while ((k & 1u) == 0) x = hn::Mul(x, x), k >>= 1;  // the lowest set bit's power
+  V r = x;
+  for (k >>= 1; k != 0; k >>= 1) {
+    x = hn::Mul(x, x);
+    if ((k & 1u) != 0) r = hn::Mul(r, x);
+  }
+  return r;
+}
+
+// (1 − δ)ᵏ of float lanes δ in [0, 1] and an integer 1 ≤ k ≤ 2²⁰, formed in double and rounded
+// once to float. 1 − δ is exact in double for δ ≥ 2⁻²⁹ (else within 2⁻⁵³ relative), and
+// PowBySquaring adds ≤ (k − 1)·2⁻⁵³: in all ≤ k·2⁻⁵³ ≤ 2⁻³³ relative before the rounding,
+// so ≤ 0.5 + k·2⁻²⁹ ulp. Every factor is ≤ 1, so a partial power below double's normals
+// (2⁻¹⁰²²) means a result that rounds to 0 in float, as the exact one does.
+template <class D>
+HWY_INLINE VF<D> PowOneMinusInDouble(D d, VF<D> delta, std::uint32_t k) {
+#if HWY_TARGET == HWY_SCALAR
+  const hn::Rebind<double, D> dd;
+  return hn::DemoteTo(d, PowBySquaring(hn::Sub(hn::Set(dd, 1.0), hn::PromoteTo(dd, delta)), k));
+#else
+  const hn::Half<D> dh;
+  const hn::Rebind<double, decltype(dh)> dd;
+  const auto one = hn::Set(dd, 1.0);
+  const auto lo = PowBySquaring(hn::Sub(one, hn::PromoteTo(dd, hn::LowerHalf(dh, delta))), k);
+  const auto hi = PowBySquaring(hn::Sub(one, hn::PromoteTo(dd, hn::UpperHalf(dh, delta))), k);
+  return hn::Combine(d, hn::DemoteTo(dh, hi), hn::DemoteTo(dh, lo));
+#endif
+}
+
+// n as the exponent of PowBySquaring, or 0 where n is not an integer in [1, 2²⁰].
+inline std::uint32_t SquaringExponent(float n) {
+  if (!(n >= 1.0f && n <= kMaxSquaringExponent)) return 0;
+  const auto k = static_cast<std::uint32_t>(n);
+  return static_cast<float>(k) == n ? k : 0;
+}
+
 // (1 − δ)ⁿ for δ in [0, 1], n > 0 (a specular power written around 1, where it is
-// ill-conditioned in the cosine but not in δ). Accurate: exp(n·log1p(−δ)) with the product
-// n·log1p(−δ) kept as an unevaluated sum yh + yl (FMA two-product): ≤ 3 + 2|n·log1p(−δ)| ulp.
-// Fast: exp(n·log(1 − δ)): the rounding of 1 − δ is amplified n times.
+// ill-conditioned in the cosine but not in δ); δ ≥ 1 gives 0. Integer n ≤ 2²⁰ by squaring:
+// accurate, in double (PowOneMinusInDouble): ≤ 0.5 + n·2⁻²⁹ ulp; fast, x = 1 − δ rounded to
+// float (≤ 2⁻²⁴ relative; exact for δ ≥ ½ and for δ a multiple of 2⁻²⁴, as 1 − N·H is for
+// N·H ≥ ½) raised in float: ≤ (n − 1)u relative given x, u = 2⁻²⁴, and n·u more for x's
+// rounding. Other n: accurate, exp(n·log1p(−δ)) with the product n·log1p(−δ) kept as an
+// unevaluated sum yh + yl (FMA two-product): ≤ 3 + 2|n·log1p(−δ)| ulp; fast, exp(n·log(1 − δ))
+// (x's rounding amplified n times).
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, float n) {
-  const VF<D> vn = hn::Set(d, n);
   const VF<D> one = hn::Set(d, 1.0f);
   const auto positive = hn::Lt(delta, one);
   // Lanes with δ ≥ 1 give 0; their argument is replaced by a harmless 0.
   const VF<D> safe = hn::IfThenElseZero(positive, delta);
+  const std::uint32_t k = SquaringExponent(n);
+  if (k != 0) {
+    if constexpr (kAccurate) return hn::IfThenElseZero(positive, PowOneMinusInDouble(d, safe, k));
+    else return hn::IfThenElseZero(positive, PowBySquaring(hn::Sub(one, safe), k));
+  }
+  const VF<D> vn = hn::Set(d, n);
   if constexpr (kAccurate) {
     const VF<D> l = hn::Log1p(d, hn::Neg(safe));
     const VF<D> yh = hn::Mul(vn, l);

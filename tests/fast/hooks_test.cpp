@@ -116,6 +116,50 @@ TEST_P(HooksTest, AttenuationAtTheEndsOfTheRangeIsItsLimit) {
   }
 }
 
+// (1 − δ)ⁿ against long double at seeded δ that are multiples of 2⁻²⁴ in [0, 1) (so that
+// 1 − δ is exact in float and the fast mode's bound is that of its squaring alone), log-
+// uniform as well as uniform: integer n by squaring, accurate ≤ 0.5 + n·2⁻²⁹ ulp, fast
+// ≤ (n − 1)·2⁻²⁴ relative; other n, accurate ≤ 3 + 2|n·log1p(−δ)| ulp (PowOneMinus). Results
+// below 2⁻¹²⁶ are compared in ulp of the subnormal spacing (accurate) or skipped (fast: a
+// relative bound does not hold there). δ = 0 gives 1 and δ ≥ 1 gives 0 in both modes.
+TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> uniform(0, 1), exponent(-24, 0);
+  const std::size_t count = 4096;
+  std::vector<float> delta(count), out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double t = i % 2 == 0 ? uniform(rng) : std::pow(2.0, exponent(rng));
+    delta[i] = static_cast<float>(std::min(std::floor(t * 0x1p24), 0x1p24 - 1) * 0x1p-24);
+  }
+  delta[0] = 0, delta[1] = 1, delta[2] = 1.5f;
+  const float* in[1] = {delta.data()};
+  float* op[1] = {out.data()};
+  for (double n : {1.0, 2.0, 40.0, 1000.0, 100000.0, 40.5}) {
+    const bool integer = n != 40.5;
+    const float params[4] = {static_cast<float>(n), 0, 0, 0};
+    for (Mode mode : {Mode::accurate, Mode::fast}) {
+      if (!integer && mode == Mode::fast) continue;  // no stated bound
+      hooks::evaluate(Formula::pow_one_minus, GetParam(), mode, count, in, op, params);
+      EXPECT_EQ(out[0], 1.0f) << "n " << n << " mode " << int(mode);
+      EXPECT_EQ(out[1], 0.0f) << "n " << n << " mode " << int(mode);
+      EXPECT_EQ(out[2], 0.0f) << "n " << n << " mode " << int(mode);
+      double worst = 0;  // measured/bound
+      for (std::size_t i = 3; i < count; ++i) {
+        const long double x = 1.0L - static_cast<long double>(delta[i]);
+        const auto want = static_cast<double>(std::pow(x, static_cast<long double>(n)));
+        if (mode == Mode::accurate) {
+          const double bound = integer ? 0.5 + n * 0x1p-29
+                                       : 3 + 2 * std::abs(n * std::log1p(-double(delta[i])));
+          worst = std::max(worst, ulps(out[i], want) / bound);
+        } else if (want >= 0x1p-126) {
+          worst = std::max(worst, std::abs(double(out[i]) - want) / (want * (n - 1) * 0x1p-24 + 0x1p-149));
+        }
+      }
+      EXPECT_LE(worst, 1.0) << "n " << n << " mode " << int(mode);
+    }
+  }
+}
+
 // A non-finite normal gives a NaN pixel (counted by the render as non-finite), not the
 // emission colour that max(N·L, 0) = 0 would leave.
 TEST_P(HooksTest, ShadeOfANonFiniteNormalIsNaN) {
