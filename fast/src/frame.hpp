@@ -97,7 +97,7 @@ struct Draw {
 struct Plane {
   double ax = 0, ay = 0, c = 0;
 };
-struct Triangle {
+struct alignas(64) Triangle {  // two whole cache lines
   Plane q[3];                    // b_i/w_i (perspective weights before normalisation)
   std::int32_t X[3], Y[3];       // snapped, 1/256 pixel
   std::int32_t x0, y0, x1, y1;   // covered pixel bounding box, inclusive, inside the image
@@ -108,6 +108,10 @@ struct Triangle {
   // The screen barycentrics b_i and the depth plane Σ b_i/w_i are formed from these when
   // used (span.hpp), so that a set-up triangle is two cache lines.
 };
+
+static_assert(sizeof(Triangle) == 128);
+// The tiles a triangle's pixel box touches: tx0, ty0, tx1, ty1 (inclusive).
+using TileBox = std::array<std::uint32_t, 4>;
 
 // Attributes per sub-triangle vertex, in Frame::attributes at Triangle::attr:
 // phong: P0, P1 − P0, P2 − P0, N0 N1 N2, P0 − fl(P0) (21 floats; the edges formed in double
@@ -143,7 +147,7 @@ struct Frame {
   std::vector<Triangle> triangles;  // ascending primitive id
   // Per triangle, the tiles its pixel box touches: tx0, ty0, tx1, ty1 (inclusive), written by
   // the set-up while the triangle is in cache, so that binning never reads the triangles.
-  std::vector<std::array<std::uint32_t, 4>> tile_box;
+  std::vector<TileBox> tile_box;
   std::vector<float> attributes;
   int tiles_x = 0, tiles_y = 0;
   // Bins in one array: tile t lists bin_items[bin_start[t] .. bin_start[t + 1]), triangle

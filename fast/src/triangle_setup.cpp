@@ -17,6 +17,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace shadeproof::fast::detail {
 namespace {
 
@@ -65,6 +69,28 @@ std::int64_t last_pixel(std::int64_t hi) {
   return t >= 0 ? t / 256 : -((-t + 255) / 256);
 }
 
+// The frame's triangles (128 bytes each, 64-byte aligned) outgrow the caches many times over
+// for a large mesh, and the tile passes read them back in another order: written with
+// non-temporal stores, whole cache lines go to memory without first being read from it (half
+// the set-up's memory traffic). The ordering is made visible by fence_streaming() before the
+// writing task ends. Bits as by plain assignment.
+void store_streaming(const Triangle& from, Triangle& to) {
+#if defined(__SSE2__)
+  static_assert(sizeof(Triangle) % 16 == 0 && alignof(Triangle) % 16 == 0);
+  const auto* src = reinterpret_cast<const __m128i*>(&from);
+  auto* dst = reinterpret_cast<__m128i*>(&to);
+  for (std::size_t k = 0; k < sizeof(Triangle) / 16; ++k)
+    _mm_stream_si128(dst + k, _mm_load_si128(src + k));
+#else
+  to = from;
+#endif
+}
+void fence_streaming() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
 // What one chunk of triangles produced: counted in the first pass, written in the second.
 struct ChunkOutput {
   std::uint32_t first = 0, count = 0;  // triangles in the draw's range [first, last)
@@ -79,9 +105,9 @@ class TriangleBuilder {
       : f_(f), draw_index_(draw_index), draw_(f.draws[draw_index]), projected_(projected) {}
 
   // Sets up triangle t. Counting pass (out == nullptr): returns the number of sub-triangles
-  // it emits and adds to `counters`. Writing pass: the same sub-triangles written to out[0..)
-  // and their attributes from *attr on (advanced).
-  int add(std::uint32_t t, Counters& counters, Triangle* out, float*& attr) const {
+  // it emits and adds to `counters`. Writing pass: the same sub-triangles written to out[0..),
+  // their tile boxes to box[0..) and their attributes from *attr on (advanced).
+  int add(std::uint32_t t, Counters& counters, Triangle* out, TileBox* box, float*& attr) const {
     const auto& tri = draw_.object->mesh.triangles[t];
     ++counters.triangles;
     const ProjectedVertex* pv[3] = {&projected_[tri[0]], &projected_[tri[1]], &projected_[tri[2]]};
@@ -98,7 +124,7 @@ class TriangleBuilder {
         X[c] = pv[c]->X;
         Y[c] = pv[c]->Y;
       }
-      return add_sub_triangle(t, in, X, Y, counters, out, attr);
+      return add_sub_triangle(t, in, X, Y, counters, out, box, attr);
     }
     ClipVertex in[3];
     for (int c = 0; c < 3; ++c) {
@@ -118,7 +144,7 @@ class TriangleBuilder {
         continue;
       }
       emitted += add_sub_triangle(t, sub, X, Y, counters, out == nullptr ? nullptr : out + emitted,
-                                  attr);
+                                  box == nullptr ? nullptr : box + emitted, attr);
     }
     return emitted;
   }
@@ -143,7 +169,7 @@ class TriangleBuilder {
 
   int add_sub_triangle(std::uint32_t t, const ClipVertex v[3], const std::int64_t X[3],
                        const std::int64_t Y[3], Counters& counters, Triangle* result,
-                       float*& attr) const {
+                       TileBox* box, float*& attr) const {
     const Draw& draw = draw_;
     const std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
     const model::Cull cull = draw.object->cull;
@@ -174,8 +200,8 @@ class TriangleBuilder {
     if (x0 > x1 || y0 > y1) return 0;  // no pixel centre inside the box
     if (result == nullptr) return 1;  // counting pass
 
-    // Written in place, field by field (a zeroed temporary costs more than the rest).
-    Triangle& out = *result;
+    // Formed in registers and on the stack, then streamed to the frame (store_streaming).
+    Triangle out;
     for (int i = 0; i < 3; ++i) {
       out.X[i] = oX[i];
       out.Y[i] = oY[i];
@@ -202,6 +228,9 @@ class TriangleBuilder {
     }
     out.attr = static_cast<std::uint32_t>(attr - f_.attributes.data());
     attr = write_attributes(t, ov, attr);
+    store_streaming(out, *result);
+    *box = {static_cast<std::uint32_t>(x0 / kTileSize), static_cast<std::uint32_t>(y0 / kTileSize),
+            static_cast<std::uint32_t>(x1 / kTileSize), static_cast<std::uint32_t>(y1 / kTileSize)};
     return 1;
   }
 
@@ -324,7 +353,8 @@ void setup_triangles(Frame& frame) {
     const TriangleBuilder b = builder(c.draw);
     float* no_attributes = nullptr;
     for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t)
-      c.out.triangles += static_cast<std::size_t>(b.add(t, c.out.counters, nullptr, no_attributes));
+      c.out.triangles +=
+          static_cast<std::size_t>(b.add(t, c.out.counters, nullptr, nullptr, no_attributes));
   });
   std::size_t triangles = 0, attributes = 0;
   for (Chunk& c : chunks) {
@@ -349,17 +379,15 @@ void setup_triangles(Frame& frame) {
     const Chunk& c = chunks[i];
     const TriangleBuilder b = builder(c.draw);
     Counters ignored;
-    Triangle* const first = frame.triangles.data() + c.out.triangle_offset;
-    Triangle* out = first;
+    Triangle* out = frame.triangles.data() + c.out.triangle_offset;
+    TileBox* box = frame.tile_box.data() + c.out.triangle_offset;
     float* attr = frame.attributes.data() + c.out.attribute_offset;
-    for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t)
-      out += b.add(t, ignored, out, attr);
-    for (std::size_t k = 0; k < c.out.triangles; ++k) {
-      const Triangle& tri = first[k];
-      frame.tile_box[c.out.triangle_offset + k] = {
-          static_cast<std::uint32_t>(tri.x0 / kTileSize), static_cast<std::uint32_t>(tri.y0 / kTileSize),
-          static_cast<std::uint32_t>(tri.x1 / kTileSize), static_cast<std::uint32_t>(tri.y1 / kTileSize)};
+    for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t) {
+      const int emitted = b.add(t, ignored, out, box, attr);
+      out += emitted;
+      box += emitted;
     }
+    fence_streaming();
   });
 }
 
