@@ -23,11 +23,13 @@ namespace {
 using detail::Backend;
 
 // Flops per pixel-light of the Blinn kernel with an attenuated point light, counted from the
-// operations it executes (an FMA is 2, sqrt/div/compare/select 1; Highway's Log1p and Exp
-// about 25 and 20): L and its normalisation 24, attenuation 6, N·L and Lambert 6, the
-// ambient/diffuse terms 6, H and its normalisation 24, N·H 5, δ = |N − H|²/2 9, the power
-// 55, the specular term and the sum 12.
-constexpr double kBlinnFlopsPerPixelLight = 147;
+// operations it executes (an FMA is 2, sqrt/div/compare/select 1): L and its normalisation
+// 24, attenuation 6, N·L and Lambert 6, the ambient/diffuse terms 6, H and its normalisation
+// 24, N·H 5, δ = |N − H|²/2 9, the power 10 (n = 40 by squaring in double: the compare and
+// two selects, 1 − δ and six products, each double operation on half the lanes, so one flop
+// per pixel; the conversions not counted), the specular term and the sum 12. (With
+// Highway's Log1p and Exp, about 25 and 20, the power was 55.)
+constexpr double kBlinnFlopsPerPixelLight = 102;
 
 // This thread's CPU time in seconds: the peak is then measured like the kernel's rate (CPU
 // time), not shortened by whatever else the machine is running.

@@ -116,12 +116,10 @@ TEST_P(HooksTest, AttenuationAtTheEndsOfTheRangeIsItsLimit) {
   }
 }
 
-// (1 − δ)ⁿ against long double at seeded δ that are multiples of 2⁻²⁴ in [0, 1) (so that
-// 1 − δ is exact in float and the fast mode's bound is that of its squaring alone), log-
-// uniform as well as uniform: integer n by squaring, accurate ≤ 0.5 + n·2⁻²⁹ ulp, fast
-// ≤ (n − 1)·2⁻²⁴ relative; other n, accurate ≤ 3 + 2|n·log1p(−δ)| ulp (PowOneMinus). Results
-// below 2⁻¹²⁶ are compared in ulp of the subnormal spacing (accurate) or skipped (fast: a
-// relative bound does not hold there). δ = 0 gives 1 and δ ≥ 1 gives 0 in both modes.
+// (1 − δ)ⁿ against long double at seeded δ in [0, 1), uniform and log-uniform down to 2⁻²⁴:
+// integer n by squaring in double, ≤ 0.5 + n·2⁻²⁹ ulp in both modes (subnormal results in ulp
+// of their spacing); other n, accurate ≤ 3 + 2|n·log1p(−δ)| ulp (PowOneMinus). δ = 0 gives 1
+// and δ ≥ 1 gives 0 in both modes.
 TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> uniform(0, 1), exponent(-24, 0);
@@ -129,7 +127,7 @@ TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
   std::vector<float> delta(count), out(count);
   for (std::size_t i = 0; i < count; ++i) {
     const double t = i % 2 == 0 ? uniform(rng) : std::pow(2.0, exponent(rng));
-    delta[i] = static_cast<float>(std::min(std::floor(t * 0x1p24), 0x1p24 - 1) * 0x1p-24);
+    delta[i] = std::min(static_cast<float>(t), 1.0f - 0x1p-24f);
   }
   delta[0] = 0, delta[1] = 1, delta[2] = 1.5f;
   const float* in[1] = {delta.data()};
@@ -147,13 +145,9 @@ TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
       for (std::size_t i = 3; i < count; ++i) {
         const long double x = 1.0L - static_cast<long double>(delta[i]);
         const auto want = static_cast<double>(std::pow(x, static_cast<long double>(n)));
-        if (mode == Mode::accurate) {
-          const double bound = integer ? 0.5 + n * 0x1p-29
-                                       : 3 + 2 * std::abs(n * std::log1p(-double(delta[i])));
-          worst = std::max(worst, ulps(out[i], want) / bound);
-        } else if (want >= 0x1p-126) {
-          worst = std::max(worst, std::abs(double(out[i]) - want) / (want * (n - 1) * 0x1p-24 + 0x1p-149));
-        }
+        const double bound = integer ? 0.5 + n * 0x1p-29
+                                     : 3 + 2 * std::abs(n * std::log1p(-double(delta[i])));
+        worst = std::max(worst, ulps(out[i], want) / bound);
       }
       EXPECT_LE(worst, 1.0) << "n " << n << " mode " << int(mode);
     }

@@ -31,8 +31,7 @@ double fixed(fast::hooks::Formula f, bool accurate) {
 
 // max(x, 0)ⁿ, x = a·b of nearly unit float vectors (PhongSpecular, BlinnSpecular), in ulp
 // (u = 2⁻²⁴ the unit roundoff; a relative error r is at most r/u ulp):
-//   3 + 2|n·ln x|            PowOneMinus given δ exactly (its comment), and in fast mode
-//                            for integer n ≤ 2²⁰ (raised by squaring in float) n − 1 more;
+//   3 + 2|n·ln x|            PowOneMinus given δ exactly (its comment);
 //   + (exp(n·Δδ/(x − Δδ)) − 1)/u   the error Δδ of δ, which (1 − δ)ⁿ amplifies by ~n/x:
 //   accurate  Δδ ≤ 4uδ + |‖a‖² + ‖b‖² − 2|/2   (δ = |a − b|²/2: four roundings, and the
 //             identity δ = 1 − a·b holds only for exactly unit vectors);
@@ -50,10 +49,7 @@ double power_bound(const float* in, const float* p, bool accurate) {
   // (1 − (δ + Δδ))ⁿ/(1 − δ)ⁿ − 1 ≤ exp(n·Δδ/(x − Δδ)) − 1: exact, not its linearisation
   // (n·Δδ/x reaches 10⁻² at n = 10⁵ near the highlight).
   if (delta_error >= x) return kOutside;
-  const bool squaring = n >= 1 && n <= 0x1p20 && n == std::floor(n);
-  const double squaring_error = !accurate && squaring ? n - 1 : 0;
-  return 3 + 2 * std::abs(n * std::log(x)) + squaring_error +
-         std::expm1(n * delta_error / (x - delta_error)) / u;
+  return 3 + 2 * std::abs(n * std::log(x)) + std::expm1(n * delta_error / (x - delta_error)) / u;
 }
 #endif
 
