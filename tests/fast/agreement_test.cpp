@@ -78,7 +78,9 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
     // Per pixel and channel: the fast path's error e against the reference, against
     // 2·(the floor's error) + 4 ulp of the reference value; the worst excess ratio
     // e/(2·floor + 4 ulp) over the image (≤ 1 means within the intended bound).
-    double worst_ratio = 0;
+    // At the worst pixel and channel, e and the floor in ulp of the reference value (a floor
+    // of 0 ulp means e itself must stay within 4 ulp there).
+    double worst_ratio = 0, worst_e_ulp = 0, worst_floor_ulp = 0;
     std::size_t worst_pixel = 0;
     for (std::size_t i = 0; i < want.pixel_count(); ++i) {
       if (got.id[i] != want.id[i]) {
@@ -98,6 +100,8 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
         if (ratio > worst_ratio) {
           worst_ratio = ratio;
           worst_pixel = i;
+          worst_e_ulp = std::abs(a - b) / ulp;
+          worst_floor_ulp = floor_error / ulp;
         }
       }
     }
@@ -105,9 +109,10 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
     const std::string m = mode == Mode::accurate ? "accurate" : "fast";
     RecordProperty("worst_relative_" + m, std::to_string(worst_rel));
     RecordProperty("worst_floor_ratio_" + m, std::to_string(worst_ratio));
-    std::printf("%-28s %-8s worst relative %.3g, worst e/(2 floor + 4 ulp) %.3g at (%zu, %zu)\n",
+    std::printf("%-28s %-8s worst relative %.3g, worst e/(2 floor + 4 ulp) %.3g at (%zu, %zu)"
+                " (e %.3g ulp, floor %.3g ulp)\n",
                 GetParam().c_str(), m.c_str(), worst_rel, worst_ratio,
-                worst_pixel % want.width, worst_pixel / want.width);
+                worst_pixel % want.width, worst_pixel / want.width, worst_e_ulp, worst_floor_ulp);
     worst_by_mode[mode == Mode::accurate ? 0 : 1] = worst_ratio;
     const Bounds b = bounds_for(GetParam());
     const double bound = mode == Mode::accurate ? b.accurate : b.fast;
