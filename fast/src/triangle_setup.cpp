@@ -31,6 +31,7 @@ using model::Vec3;
 struct ClipVertex {
   double x, y, w;
   double beta[3];
+  int corner;  // the original vertex it is (β = e_corner), or −1 for a vertex made by clipping
 };
 
 // Sutherland–Hodgman against w ≥ near. A vertex on edge (a, b) is a + s·(b − a),
@@ -49,6 +50,7 @@ int clip_near(const ClipVertex in[3], double near_plane, ClipVertex out[4]) {
       v.y = a.y + s * (b.y - a.y);
       v.w = near_plane;
       for (int k = 0; k < 3; ++k) v.beta[k] = a.beta[k] + s * (b.beta[k] - a.beta[k]);
+      v.corner = -1;
     }
   }
   return n;
@@ -119,7 +121,7 @@ class TriangleBuilder {
           ++counters.dropped;
           return 0;
         }
-        in[c] = {pv[c]->x, pv[c]->y, pv[c]->w, {0, 0, 0}};
+        in[c] = {pv[c]->x, pv[c]->y, pv[c]->w, {0, 0, 0}, c};
         in[c].beta[c] = 1;
         X[c] = pv[c]->X;
         Y[c] = pv[c]->Y;
@@ -128,7 +130,7 @@ class TriangleBuilder {
     }
     ClipVertex in[3];
     for (int c = 0; c < 3; ++c) {
-      in[c] = {pv[c]->x, pv[c]->y, pv[c]->w, {0, 0, 0}};
+      in[c] = {pv[c]->x, pv[c]->y, pv[c]->w, {0, 0, 0}, c};
       in[c].beta[c] = 1;
     }
     ++counters.clipped;
@@ -245,15 +247,28 @@ class TriangleBuilder {
       case model::Shading::flat:
         for (float c : draw.vertex_colors[t]) *a++ = c;
         return a;
-      case model::Shading::gouraud:
+      case model::Shading::gouraud: {
+        const std::array<float, 3>* colour[3];
+        bool finite = true;
+        for (int c = 0; c < 3; ++c) {
+          colour[c] = &draw.vertex_colors[vertex_index(c)];
+          for (const float v : *colour[c]) finite = finite && std::isfinite(v);
+        }
         for (int i = 0; i < 3; ++i)
           for (int ch = 0; ch < 3; ++ch) {
+            // At an original corner β is a unit vector and, all three colours finite, the
+            // sum is that corner's colour exactly (1·C exact, 0·C = ±0, and a zero sum is +0,
+            // as C + 0 is): the same bits without the products.
+            if (finite && ov[i]->corner >= 0) {
+              *a++ = (*colour[ov[i]->corner])[ch] + 0.0f;
+              continue;
+            }
             double sum = 0;
-            for (int c = 0; c < 3; ++c)
-              sum += ov[i]->beta[c] * static_cast<double>(draw.vertex_colors[vertex_index(c)][ch]);
+            for (int c = 0; c < 3; ++c) sum += ov[i]->beta[c] * static_cast<double>((*colour[c])[ch]);
             *a++ = static_cast<float>(sum);
           }
         return a;
+      }
       case model::Shading::phong: {
         // Positions as the anchor P0 and the edges P1 − P0, P2 − P0 (in double, rounded
         // once): the kernel then forms S − P = (S − P0) − (b1·e1 + b2·e2) from small numbers
@@ -305,7 +320,7 @@ void project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
                         ProjectedVertex& p = out[v];
                         const Vec3 rel = draw.positions[v] - f.eye;
                         const ClipVertex view = {rel.dot(f.right), rel.dot(f.up),
-                                                 rel.dot(f.forward), {0, 0, 0}};
+                                                 rel.dot(f.forward), {0, 0, 0}, -1};
                         p.x = view.x;
                         p.y = view.y;
                         p.w = view.w;
