@@ -246,7 +246,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         } else {
           const V3<D> A = point(i), O = point_offset(i);
           VF<D> dist;
-          {
+          if constexpr (kAccurate) {
             // S − P = (fl(S) − A) + ((S − fl(S)) − O), the first difference split exactly
             // into its rounded value and error (TwoSum): a pair that keeps N·(S − P) accurate
             // when the light grazes the surface, and |S − P| when the light nearly touches
@@ -262,6 +262,9 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
             to_light_lo = {TwoSumError<D>(D_hi.x, rest.x, to_light.x),
                            TwoSumError<D>(D_hi.y, rest.y, to_light.y),
                            TwoSumError<D>(D_hi.z, rest.z, to_light.z)};
+          } else {
+            // (fl(S) − A) + ((S − fl(S)) − O), rounded: the fast cosines use L alone.
+            to_light = Add3<D>(Sub3<D>(S, A), Sub3<D>(S_lo, O));
           }
           L = Normalize<kAccurate>(d, to_light, &dist);
           if (kGeneric || on) {
