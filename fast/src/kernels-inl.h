@@ -252,6 +252,21 @@ HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
   }
 }
 
+// A vector prepared for CosineBetween: scaled by a power of two near 1/max|aᵢ| (exact), its
+// correctly rounded length, and max|aᵢ| (0 for the zero vector). Formed once per point for
+// the normal, whose cosines with V and every light use it.
+template <class D>
+struct ScaledVector {
+  V3<D> w;
+  VF<D> length, max_abs;
+};
+template <class D>
+HWY_INLINE ScaledVector<D> ScaleForCosine(D d, const V3<D>& a) {
+  const VF<D> ma = hn::Max(hn::Abs(a.x), hn::Max(hn::Abs(a.y), hn::Abs(a.z)));
+  const V3<D> wa = Scale3<D>(InversePowerOfTwo(d, ma), a);
+  return {wa, hn::Sqrt(Dot<D>(wa, wa)), ma};
+}
+
 // The cosine of the angle between a and b, a·b/(|a||b|), from the vectors as given rather
 // than from their rounded unit vectors (whose per-component errors of ~1 ulp of 1 would be
 // an absolute error of ~1 ulp of 1 in a cosine near 0: the grazing light). Each vector is
@@ -261,20 +276,24 @@ HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
 // b may be given as an unevaluated sum b + b_lo (|b_lo| ≤ ulp(b), e.g. S − P as the rounded
 // difference and its error), its dot product then added: a cosine near 0 (grazing light)
 // keeps the accuracy of the pair, not of b rounded.
+// a may be given prepared (ScaleForCosine): the same operations, so the same bits.
 template <class D>
-HWY_INLINE VF<D> CosineBetween(D d, const V3<D>& a, const V3<D>& b, const V3<D>* b_lo = nullptr) {
+HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const V3<D>& b,
+                               const V3<D>* b_lo = nullptr) {
   const VF<D> zero = hn::Zero(d);
-  const VF<D> ma = hn::Max(hn::Abs(a.x), hn::Max(hn::Abs(a.y), hn::Abs(a.z)));
   const VF<D> mb = hn::Max(hn::Abs(b.x), hn::Max(hn::Abs(b.y), hn::Abs(b.z)));
-  const V3<D> wa = Scale3<D>(InversePowerOfTwo(d, ma), a);
   const VF<D> sb = InversePowerOfTwo(d, mb);
   const V3<D> wb = Scale3<D>(sb, b);
-  const VF<D> lengths = hn::Mul(hn::Sqrt(Dot<D>(wa, wa)), hn::Sqrt(Dot<D>(wb, wb)));
-  const auto nonzero = hn::And(hn::Gt(ma, zero), hn::Gt(mb, zero));
+  const VF<D> lengths = hn::Mul(a.length, hn::Sqrt(Dot<D>(wb, wb)));
+  const auto nonzero = hn::And(hn::Gt(a.max_abs, zero), hn::Gt(mb, zero));
   const VF<D> safe = hn::IfThenElse(nonzero, lengths, hn::Set(d, 1.0f));
-  VF<D> dot = DotCompensated<D>(wa, wb);
-  if (b_lo != nullptr) dot = hn::Add(dot, Dot<D>(wa, Scale3<D>(sb, *b_lo)));
+  VF<D> dot = DotCompensated<D>(a.w, wb);
+  if (b_lo != nullptr) dot = hn::Add(dot, Dot<D>(a.w, Scale3<D>(sb, *b_lo)));
   return hn::IfThenElseZero(nonzero, hn::Div(dot, safe));
+}
+template <class D>
+HWY_INLINE VF<D> CosineBetween(D d, const V3<D>& a, const V3<D>& b, const V3<D>* b_lo = nullptr) {
+  return CosineBetween(d, ScaleForCosine(d, a), b, b_lo);
 }
 
 // Lambert's diffuse factor max(N·L, 0). Exact given N·L.

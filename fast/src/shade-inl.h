@@ -146,11 +146,14 @@ HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, cons
 }
 
 // The point-by-point state the light loop reads (ShadePoints' block): the unit normal, the
-// normal as given (accurate mode's cosines), V and N·V, each SoA over kShadeBlock points.
+// normal as given prepared for accurate mode's cosines (ScaleForCosine), V and N·V, each SoA
+// over kShadeBlock points.
 inline constexpr std::size_t kShadeBlock = 256;
 struct PointBlock {
   alignas(64) float n_unit[3][kShadeBlock];
-  alignas(64) float n_raw[3][kShadeBlock];
+  alignas(64) float n_scaled[3][kShadeBlock];
+  alignas(64) float n_length[kShadeBlock];
+  alignas(64) float n_max[kShadeBlock];
   alignas(64) float v[3][kShadeBlock];
   alignas(64) float nov[kShadeBlock];
 };
@@ -181,7 +184,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
                           hn::Set(d, p.view_dir[2])};
   PointBlock block;
   float* const n_unit[3] = {block.n_unit[0], block.n_unit[1], block.n_unit[2]};
-  float* const n_raw[3] = {block.n_raw[0], block.n_raw[1], block.n_raw[2]};
+  float* const n_scaled[3] = {block.n_scaled[0], block.n_scaled[1], block.n_scaled[2]};
   float* const v_unit[3] = {block.v[0], block.v[1], block.v[2]};
   for (std::size_t b = 0; b < n; b += kShadeBlock) {
     const std::size_t m = std::min(kShadeBlock, n - b);  // a multiple of N
@@ -225,7 +228,12 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         Nraw = Select3<D>(back, Neg3<D>(Nraw), Nraw);
         NoV = hn::Abs(NoV);
       }
-      store3(Nrm, n_unit, i), store3(Nraw, n_raw, i), store3(V, v_unit, i);
+      store3(Nrm, n_unit, i), store3(V, v_unit, i);
+      if constexpr (kAccurate) {  // |N| and its scaling once per point, not per light
+        const ScaledVector<D> Ns = ScaleForCosine(d, Nraw);
+        store3(Ns.w, n_scaled, i);
+        hn::StoreU(Ns.length, d, block.n_length + i), hn::StoreU(Ns.max_abs, d, block.n_max + i);
+      }
       hn::StoreU(NoV, d, block.nov + i);
       store3({hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])}, I_out, i);
     }
@@ -236,7 +244,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
                           hn::Set(d, light.position_lo[2])};
       const bool on = light.attenuated;
       for (std::size_t i = 0; i < m; i += N) {
-        const V3<D> Nraw = load3(n_raw, i), Nrm = load3(n_unit, i), V = load3(v_unit, i);
+        const V3<D> Nrm = load3(n_unit, i), V = load3(v_unit, i);
         const VF<D> NoV = hn::LoadU(d, block.nov + i);
         V3<D> L, to_light, to_light_lo = {zero, zero, zero};
         VF<D> att = hn::Set(d, 1.0f);
@@ -277,7 +285,11 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         // N·L: accurate mode from the unnormalised vectors (CosineBetween, with the low part
         // of S − P), which keeps its relative accuracy at grazing angles.
         VF<D> NoL;
-        if constexpr (kAccurate) NoL = CosineBetween(d, Nraw, to_light, &to_light_lo);
+        if constexpr (kAccurate) {
+          const ScaledVector<D> Ns = {load3(n_scaled, i), hn::LoadU(d, block.n_length + i),
+                                      hn::LoadU(d, block.n_max + i)};
+          NoL = CosineBetween(d, Ns, to_light, &to_light_lo);
+        }
         else NoL = Dot<D>(Nrm, L);
         const VF<D> diffuse = SHADEPROOF_FAULT(kNdotLUnclamped) ? NoL : Lambert(d, NoL);
         V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
