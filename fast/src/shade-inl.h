@@ -15,7 +15,6 @@
 #include "frame.hpp"
 #include "kernels-inl.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -145,27 +144,10 @@ HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, cons
   return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
 }
 
-// The point-by-point state the light loop reads (ShadePoints' block): the unit normal, the
-// normal as given prepared for accurate mode's cosines (ScaleForCosine), V and N·V, each SoA
-// over kShadeBlock points.
-inline constexpr std::size_t kShadeBlock = 256;
-struct PointBlock {
-  alignas(64) float n_unit[3][kShadeBlock];
-  alignas(64) float n_scaled[3][kShadeBlock];
-  alignas(64) float n_length[kShadeBlock];
-  alignas(64) float n_max[kShadeBlock];
-  alignas(64) float v[3][kShadeBlock];
-  alignas(64) float nov[kShadeBlock];
-};
-
 // Shades n points (n a multiple of the vector length): in = {Ax, Ay, Az, Nx, Ny, Nz, Ox, Oy,
 // Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
 // anchor A and a small offset O, so that S − P = (S − A) − O keeps its relative accuracy
 // when the light S (or the eye) is near P. in[6..8] null means O = 0. out = {R, G, B}.
-// Blocks of kShadeBlock points, lights outermost within a block: a light's vectors are
-// independent of one another, so their long dependency chains (two normalisations, the
-// power) overlap in the processor instead of running one after the other; I accumulates
-// in out.
 template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric>
 HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* const* in,
                               float* const* out) {
@@ -173,178 +155,137 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
   const D d;
   const std::size_t N = hn::Lanes(d);
   const VF<D> zero = hn::Zero(d);
-  auto load3 = [&](const float* const* a, std::size_t i) {
-    return V3<D>{hn::LoadU(d, a[0] + i), hn::LoadU(d, a[1] + i), hn::LoadU(d, a[2] + i)};
-  };
-  auto store3 = [&](const V3<D>& v, float* const* a, std::size_t i) {
-    hn::StoreU(v.x, d, a[0] + i), hn::StoreU(v.y, d, a[1] + i), hn::StoreU(v.z, d, a[2] + i);
-  };
-  const V3<D> eye = {hn::Set(d, p.eye[0]), hn::Set(d, p.eye[1]), hn::Set(d, p.eye[2])};
-  const V3<D> view_dir = {hn::Set(d, p.view_dir[0]), hn::Set(d, p.view_dir[1]),
-                          hn::Set(d, p.view_dir[2])};
-  PointBlock block;
-  float* const n_unit[3] = {block.n_unit[0], block.n_unit[1], block.n_unit[2]};
-  float* const n_scaled[3] = {block.n_scaled[0], block.n_scaled[1], block.n_scaled[2]};
-  float* const v_unit[3] = {block.v[0], block.v[1], block.v[2]};
-  for (std::size_t b = 0; b < n; b += kShadeBlock) {
-    const std::size_t m = std::min(kShadeBlock, n - b);  // a multiple of N
-    const float* const A_in[3] = {in[0] + b, in[1] + b, in[2] + b};
-    const float* const O_in[3] = {in[6] == nullptr ? nullptr : in[6] + b,
-                                  in[7] == nullptr ? nullptr : in[7] + b,
-                                  in[8] == nullptr ? nullptr : in[8] + b};
-    const float* const N_in[3] = {in[3] + b, in[4] + b, in[5] + b};
-    float* const I_out[3] = {out[0] + b, out[1] + b, out[2] + b};
-    auto point = [&](std::size_t i) { return load3(A_in, i); };
-    auto point_offset = [&](std::size_t i) {
-      return O_in[0] == nullptr ? V3<D>{zero, zero, zero} : load3(O_in, i);
+  for (std::size_t i = 0; i < n; i += N) {
+    const V3<D> A = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
+    const V3<D> O = in[6] == nullptr ? V3<D>{zero, zero, zero}
+                                     : V3<D>{hn::LoadU(d, in[6] + i), hn::LoadU(d, in[7] + i),
+                                             hn::LoadU(d, in[8] + i)};
+    auto from = [&](const V3<D>& origin) { return Sub3<D>(Sub3<D>(origin, A), O); };  // origin − P
+    // The interpolated normal as given (accurate mode forms its cosines from it) and unit.
+    V3<D> Nraw = {hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)};
+    V3<D> Nrm = Normalize<kAccurate>(d, Nraw);
+    if (SHADEPROOF_FAULT(kNormalNotRenormalised)) Nrm = Nraw;  // |N| < 1 inside a triangle
+    V3<D> V, to_eye = Nraw;
+    const V3<D> eye = {hn::Set(d, p.eye[0]), hn::Set(d, p.eye[1]), hn::Set(d, p.eye[2])};
+    const V3<D> view_dir = {hn::Set(d, p.view_dir[0]), hn::Set(d, p.view_dir[1]),
+                            hn::Set(d, p.view_dir[2])};
+    if constexpr (kGeneric) {
+      to_eye = p.local_viewer ? from(eye) : view_dir;
+      V = p.local_viewer ? Normalize<kAccurate>(d, to_eye) : view_dir;
+    } else if constexpr (kLocalViewer) {
+      to_eye = from(eye);
+      V = Normalize<kAccurate>(d, to_eye);
+    } else {
+      to_eye = view_dir;
+      V = view_dir;
+    }
+    // N·V and N·L: accurate mode from the unnormalised vectors (CosineBetween), which keeps
+    // their relative accuracy at grazing angles.
+    // The normal's scaling and length for them once per point, not per light.
+    ScaledVector<D> Ns = {Nraw, zero, zero};
+    if constexpr (kAccurate) Ns = ScaleForCosine(d, Nraw);
+    auto cosine = [&](const V3<D>& unit, const V3<D>& raw, const V3<D>* raw_lo = nullptr) {
+      if constexpr (kAccurate) return CosineBetween(d, Ns, raw, raw_lo);
+      else return Dot<D>(Nrm, unit);
     };
-    // Per point: N (unit and as given), V, N·V, and I = E + Ka⊗Ia.
-    for (std::size_t i = 0; i < m; i += N) {
-      const V3<D> A = point(i), O = point_offset(i);
-      auto from = [&](const V3<D>& origin) { return Sub3<D>(Sub3<D>(origin, A), O); };  // origin − P
-      // The interpolated normal as given (accurate mode forms its cosines from it) and unit.
-      V3<D> Nraw = load3(N_in, i);
-      V3<D> Nrm = Normalize<kAccurate>(d, Nraw);
-      if (SHADEPROOF_FAULT(kNormalNotRenormalised)) Nrm = Nraw;  // |N| < 1 inside a triangle
-      V3<D> V, to_eye = Nraw;
-      if constexpr (kGeneric) {
-        to_eye = p.local_viewer ? from(eye) : view_dir;
-        V = p.local_viewer ? Normalize<kAccurate>(d, to_eye) : view_dir;
-      } else if constexpr (kLocalViewer) {
-        to_eye = from(eye);
-        V = Normalize<kAccurate>(d, to_eye);
-      } else {
-        to_eye = view_dir;
-        V = view_dir;
-      }
-      // N·V: accurate mode from the unnormalised vectors (CosineBetween), which keeps its
-      // relative accuracy at grazing angles.
-      VF<D> NoV;
-      if constexpr (kAccurate) NoV = CosineBetween(d, Nraw, to_eye);
-      else NoV = Dot<D>(Nrm, V);
-      if (kGeneric || p.two_sided) {  // two_sided: N ← −N where N·V < 0
-        const auto back = hn::Lt(NoV, zero);
-        Nrm = Select3<D>(back, Neg3<D>(Nrm), Nrm);
-        Nraw = Select3<D>(back, Neg3<D>(Nraw), Nraw);
-        NoV = hn::Abs(NoV);
-      }
-      store3(Nrm, n_unit, i), store3(V, v_unit, i);
-      if constexpr (kAccurate) {  // |N| and its scaling once per point, not per light
-        const ScaledVector<D> Ns = ScaleForCosine(d, Nraw);
-        store3(Ns.w, n_scaled, i);
-        hn::StoreU(Ns.length, d, block.n_length + i), hn::StoreU(Ns.max_abs, d, block.n_max + i);
-      }
-      hn::StoreU(NoV, d, block.nov + i);
-      store3({hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])}, I_out, i);
+    VF<D> NoV = cosine(V, to_eye);
+    if (kGeneric || p.two_sided) {  // two_sided: N ← −N where N·V < 0
+      const auto back = hn::Lt(NoV, zero);
+      Nrm = Select3<D>(back, Neg3<D>(Nrm), Nrm);
+      Nraw = Select3<D>(back, Neg3<D>(Nraw), Nraw);
+      Ns.w = Select3<D>(back, Neg3<D>(Ns.w), Ns.w);  // the same scaling and length
+      NoV = hn::Abs(NoV);
     }
+    V3<D> I = {hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])};
     for (const DrawLight& light : p.lights) {
-      const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
-                       hn::Set(d, light.position[2])};
-      const V3<D> S_lo = {hn::Set(d, light.position_lo[0]), hn::Set(d, light.position_lo[1]),
-                          hn::Set(d, light.position_lo[2])};
-      const bool on = light.attenuated;
-      for (std::size_t i = 0; i < m; i += N) {
-        const V3<D> Nrm = load3(n_unit, i), V = load3(v_unit, i);
-        const VF<D> NoV = hn::LoadU(d, block.nov + i);
-        V3<D> L, to_light, to_light_lo = {zero, zero, zero};
-        VF<D> att = hn::Set(d, 1.0f);
-        if (light.directional) {
-          L = S;
-          to_light = L;
-        } else {
-          const V3<D> A = point(i), O = point_offset(i);
-          VF<D> dist;
-          if constexpr (kAccurate) {
-            // S − P = (fl(S) − A) + ((S − fl(S)) − O), the first difference split exactly
-            // into its rounded value and error (TwoSum): a pair that keeps N·(S − P) accurate
-            // when the light grazes the surface, and |S − P| when the light nearly touches
-            // it. The sum is then renormalised (TwoSum again) so that |low part| ≤ ½ ulp of
-            // the high.
-            const V3<D> D_hi = Sub3<D>(S, A);
-            const V3<D> NegA = Neg3<D>(A);
-            const V3<D> rest = Add3<D>(Sub3<D>(S_lo, O),
-                                       V3<D>{TwoSumError<D>(S.x, NegA.x, D_hi.x),
-                                             TwoSumError<D>(S.y, NegA.y, D_hi.y),
-                                             TwoSumError<D>(S.z, NegA.z, D_hi.z)});
-            to_light = Add3<D>(D_hi, rest);
-            to_light_lo = {TwoSumError<D>(D_hi.x, rest.x, to_light.x),
-                           TwoSumError<D>(D_hi.y, rest.y, to_light.y),
-                           TwoSumError<D>(D_hi.z, rest.z, to_light.z)};
-          } else {
-            // (fl(S) − A) + ((S − fl(S)) − O), rounded: the fast cosines use L alone.
-            to_light = Add3<D>(Sub3<D>(S, A), Sub3<D>(S_lo, O));
-          }
-          L = Normalize<kAccurate>(d, to_light, &dist);
-          if (kGeneric || on) {
-            att = Attenuation<kAccurate>(d, dist, on ? light.k0 : 1.0f, on ? light.k1 : 0.0f,
-                                         on ? light.k2 : 0.0f, on ? light.att_max : 1.0f);
-            if (SHADEPROOF_FAULT(kAttenuationK1K2Swapped) && on)  // 1/(k0 + k2·d + k1·d²)
-              att = Attenuation<kAccurate>(d, dist, light.k0, light.k2, light.k1, light.att_max);
-          }
-        }
-        // N·L: accurate mode from the unnormalised vectors (CosineBetween, with the low part
-        // of S − P), which keeps its relative accuracy at grazing angles.
-        VF<D> NoL;
+      V3<D> L, to_light, to_light_lo = {zero, zero, zero};
+      VF<D> att = hn::Set(d, 1.0f);
+      if (light.directional) {
+        L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
+             hn::Set(d, light.position[2])};
+        to_light = L;
+      } else {
+        const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
+                         hn::Set(d, light.position[2])};
+        VF<D> dist;
+        const V3<D> S_lo = {hn::Set(d, light.position_lo[0]), hn::Set(d, light.position_lo[1]),
+                            hn::Set(d, light.position_lo[2])};
         if constexpr (kAccurate) {
-          const ScaledVector<D> Ns = {load3(n_scaled, i), hn::LoadU(d, block.n_length + i),
-                                      hn::LoadU(d, block.n_max + i)};
-          NoL = CosineBetween(d, Ns, to_light, &to_light_lo);
+          // S − P = (fl(S) − A) + ((S − fl(S)) − O), the first difference split exactly into
+          // its rounded value and error (TwoSum): a pair that keeps N·(S − P) accurate when
+          // the light grazes the surface, and |S − P| when the light nearly touches it. The
+          // sum is then renormalised (TwoSum again) so that |low part| ≤ ½ ulp of the high.
+          const V3<D> D_hi = Sub3<D>(S, A);
+          const V3<D> NegA = Neg3<D>(A);
+          const V3<D> rest = Add3<D>(Sub3<D>(S_lo, O),
+                                     V3<D>{TwoSumError<D>(S.x, NegA.x, D_hi.x),
+                                           TwoSumError<D>(S.y, NegA.y, D_hi.y),
+                                           TwoSumError<D>(S.z, NegA.z, D_hi.z)});
+          to_light = Add3<D>(D_hi, rest);
+          to_light_lo = {TwoSumError<D>(D_hi.x, rest.x, to_light.x),
+                         TwoSumError<D>(D_hi.y, rest.y, to_light.y),
+                         TwoSumError<D>(D_hi.z, rest.z, to_light.z)};
+        } else {
+          // (fl(S) − A) + ((S − fl(S)) − O), rounded: the fast cosines use L alone.
+          to_light = Add3<D>(Sub3<D>(S, A), Sub3<D>(S_lo, O));
         }
-        else NoL = Dot<D>(Nrm, L);
-        const VF<D> diffuse = SHADEPROOF_FAULT(kNdotLUnclamped) ? NoL : Lambert(d, NoL);
-        V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
-                      hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
-                      hn::MulAdd(hn::Set(d, light.diffuse[2]), diffuse, hn::Set(d, light.ambient[2]))};
-        if constexpr (kGeneric || kSpec != SpecKind::none) {
-          V3<D> s = kGeneric ? SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV)
-                             : Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
-          if (SHADEPROOF_FAULT(kSpecularDropped)) s = {zero, zero, zero};
-          auto lit = hn::Gt(NoL, zero);  // spec = 0 where N·L ≤ 0
-          if (SHADEPROOF_FAULT(kSpecularBehindLight)) lit = hn::Eq(NoL, NoL);  // every lane
-          term.x = hn::MulAdd(hn::Set(d, light.specular[0]), hn::IfThenElseZero(lit, s.x), term.x);
-          term.y = hn::MulAdd(hn::Set(d, light.specular[1]), hn::IfThenElseZero(lit, s.y), term.y);
-          term.z = hn::MulAdd(hn::Set(d, light.specular[2]), hn::IfThenElseZero(lit, s.z), term.z);
-        }
-        V3<D> I = load3(I_out, i);
-        if (SHADEPROOF_FAULT(kAttenuationOnAmbient) && &light == p.lights.data())
-          I = Scale3<D>(att, I);  // f_att·(E + Ka⊗Ia): the global ambient inside the sum
-        store3({hn::MulAdd(att, term.x, I.x), hn::MulAdd(att, term.y, I.y),
-                hn::MulAdd(att, term.z, I.z)}, I_out, i);
-      }
-    }
-    for (std::size_t i = 0; i < m; i += N) {
-      V3<D> I = load3(I_out, i);
-      const V3<D> Nraw = load3(N_in, i), A = point(i), O = point_offset(i);
-      if constexpr (kGeneric || kEnvironment) {
-        const V3<D> Nrm = load3(n_unit, i), V = load3(v_unit, i);
-        const VF<D> NoV = hn::LoadU(d, block.nov + i);
-        if (p.sky.present && p.reflect > 0) {
-          const V3<D> R = Normalize<kAccurate>(d, ReflectView<D>(Nrm, V, NoV));
-          const V3<D> e = SkyColour(d, p.sky, R);
-          const VF<D> k = hn::Set(d, p.reflect);
-          I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
-        }
-        if (p.sky.present && p.refract > 0) {
-          const float eta = SHADEPROOF_FAULT(kRefractEtaInverted) ? 1.0f / p.ior : p.ior;
-          const V3<D> T = Normalize<kAccurate>(d, RefractView(d, Nrm, V, NoV, eta));
-          const V3<D> e = SkyColour(d, p.sky, T);
-          const VF<D> k = hn::Set(d, p.refract);
-          I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
+        L = Normalize<kAccurate>(d, to_light, &dist);
+        if (kGeneric || light.attenuated) {
+          const bool on = light.attenuated;
+          att = Attenuation<kAccurate>(d, dist, on ? light.k0 : 1.0f, on ? light.k1 : 0.0f,
+                                       on ? light.k2 : 0.0f, on ? light.att_max : 1.0f);
+          if (SHADEPROOF_FAULT(kAttenuationK1K2Swapped) && on)  // 1/(k0 + k2·d + k1·d²)
+            att = Attenuation<kAccurate>(d, dist, light.k0, light.k2, light.k1, light.att_max);
         }
       }
-      // A non-finite normal or point (inputs that overflowed float32) makes the pixel NaN, so
-      // that the render counts it among its non-finite pixels instead of showing a colour
-      // that looks valid: max(N·L, 0) would turn the NaN cosine into 0 and leave E + Ka⊗Ia.
-      // x·0 is NaN exactly when x is not finite.
-      const VF<D> probe = hn::Add(hn::Add(hn::Add(hn::Mul(Nraw.x, zero), hn::Mul(Nraw.y, zero)),
-                                          hn::Add(hn::Mul(Nraw.z, zero), hn::Mul(A.x, zero))),
-                                  hn::Add(hn::Add(hn::Mul(A.y, zero), hn::Mul(A.z, zero)),
-                                          hn::Add(hn::Add(O.x, O.y), O.z)));
-      const auto invalid = hn::IsNaN(hn::Mul(probe, zero));
-      const VF<D> nan = hn::Set(d, std::numeric_limits<float>::quiet_NaN());
-      store3({hn::IfThenElse(invalid, nan, I.x), hn::IfThenElse(invalid, nan, I.y),
-              hn::IfThenElse(invalid, nan, I.z)}, I_out, i);
+      const VF<D> NoL = cosine(L, to_light, &to_light_lo);
+      const VF<D> diffuse = SHADEPROOF_FAULT(kNdotLUnclamped) ? NoL : Lambert(d, NoL);
+      V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
+                    hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
+                    hn::MulAdd(hn::Set(d, light.diffuse[2]), diffuse, hn::Set(d, light.ambient[2]))};
+      if constexpr (kGeneric || kSpec != SpecKind::none) {
+        V3<D> s = kGeneric ? SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV)
+                           : Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+        if (SHADEPROOF_FAULT(kSpecularDropped)) s = {zero, zero, zero};
+        auto lit = hn::Gt(NoL, zero);  // spec = 0 where N·L ≤ 0
+        if (SHADEPROOF_FAULT(kSpecularBehindLight)) lit = hn::Eq(NoL, NoL);  // every lane
+        term.x = hn::MulAdd(hn::Set(d, light.specular[0]), hn::IfThenElseZero(lit, s.x), term.x);
+        term.y = hn::MulAdd(hn::Set(d, light.specular[1]), hn::IfThenElseZero(lit, s.y), term.y);
+        term.z = hn::MulAdd(hn::Set(d, light.specular[2]), hn::IfThenElseZero(lit, s.z), term.z);
+      }
+      if (SHADEPROOF_FAULT(kAttenuationOnAmbient) && &light == p.lights.data())
+        I = Scale3<D>(att, I);  // f_att·(E + Ka⊗Ia): the global ambient inside the sum
+      I = {hn::MulAdd(att, term.x, I.x), hn::MulAdd(att, term.y, I.y),
+           hn::MulAdd(att, term.z, I.z)};
     }
+    if constexpr (kGeneric || kEnvironment) {
+      if (p.sky.present && p.reflect > 0) {
+        const V3<D> R = Normalize<kAccurate>(d, ReflectView<D>(Nrm, V, NoV));
+        const V3<D> e = SkyColour(d, p.sky, R);
+        const VF<D> k = hn::Set(d, p.reflect);
+        I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
+      }
+      if (p.sky.present && p.refract > 0) {
+        const float eta = SHADEPROOF_FAULT(kRefractEtaInverted) ? 1.0f / p.ior : p.ior;
+        const V3<D> T = Normalize<kAccurate>(d, RefractView(d, Nrm, V, NoV, eta));
+        const V3<D> e = SkyColour(d, p.sky, T);
+        const VF<D> k = hn::Set(d, p.refract);
+        I = {hn::MulAdd(k, e.x, I.x), hn::MulAdd(k, e.y, I.y), hn::MulAdd(k, e.z, I.z)};
+      }
+    }
+    // A non-finite normal or point (inputs that overflowed float32) makes the pixel NaN, so
+    // that the render counts it among its non-finite pixels instead of showing a colour that
+    // looks valid: max(N·L, 0) would turn the NaN cosine into 0 and leave E + Ka⊗Ia. x·0 is
+    // NaN exactly when x is not finite.
+    const VF<D> probe = hn::Add(hn::Add(hn::Add(hn::Mul(Nraw.x, zero), hn::Mul(Nraw.y, zero)),
+                                        hn::Add(hn::Mul(Nraw.z, zero), hn::Mul(A.x, zero))),
+                                hn::Add(hn::Add(hn::Mul(A.y, zero), hn::Mul(A.z, zero)),
+                                        hn::Add(hn::Add(O.x, O.y), O.z)));
+    const auto invalid = hn::IsNaN(hn::Mul(probe, zero));
+    const VF<D> nan = hn::Set(d, std::numeric_limits<float>::quiet_NaN());
+    hn::StoreU(hn::IfThenElse(invalid, nan, I.x), d, out[0] + i);
+    hn::StoreU(hn::IfThenElse(invalid, nan, I.y), d, out[1] + i);
+    hn::StoreU(hn::IfThenElse(invalid, nan, I.z), d, out[2] + i);
   }
 }
 
