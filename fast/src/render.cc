@@ -13,7 +13,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-
+#include <atomic>
+#include <cstdint>
 #include <memory>
 
 HWY_BEFORE_NAMESPACE();
@@ -57,20 +58,21 @@ void LightVertices(detail::Frame& f) {
 }
 
 // Tiles in parallel (in the caller's task arena); each tile's pixels depend only on its bin,
-// so the image is identical for any thread count.
+// so the image is identical for any thread count. The pixel counts are integer sums, the same
+// in any order: each range of tiles adds its own to the frame's (nothing allocated per frame).
 void RenderTiles(detail::Workspace& w, model::Image& image, detail::TileCounts* counts) {
   const detail::Frame& f = w.frame;
   const int tiles = f.tiles_x * f.tiles_y;
-  std::vector<detail::TileCounts> per_tile(static_cast<std::size_t>(tiles));
+  std::atomic<std::uint64_t> covered{0}, nonfinite{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
     detail::TileScratch& s = *w.scratch.local();
-    for (int t = r.begin(); t != r.end(); ++t)
-      RenderTile(f, t, s, image, per_tile[static_cast<std::size_t>(t)]);
+    detail::TileCounts here;
+    for (int t = r.begin(); t != r.end(); ++t) RenderTile(f, t, s, image, here);
+    covered.fetch_add(here.covered, std::memory_order_relaxed);
+    nonfinite.fetch_add(here.nonfinite, std::memory_order_relaxed);
   });
-  for (const auto& c : per_tile) {
-    counts->covered += c.covered;
-    counts->nonfinite += c.nonfinite;
-  }
+  counts->covered += covered.load();
+  counts->nonfinite += nonfinite.load();
 }
 
 void ShadePointsWith(const detail::KernelKey& key, const detail::DrawParams& params,
