@@ -14,6 +14,7 @@
 namespace shadeproof::fast {
 namespace detail {
 struct Workspace;
+struct Arena;
 }
 
 enum class Mode { accurate, fast };
@@ -54,8 +55,9 @@ void render_into(const model::Scene& scene, const Options& options, model::Image
 
 // Renders frame after frame with the same working memory: the set-up's vectors, the bins and
 // one tile scratch per thread are kept between calls (cleared, never shrunk), so a repeated
-// frame allocates nothing and takes no page faults. One frame at a time per Renderer; the
-// images are the same as render()'s.
+// frame allocates nothing and takes no page faults; so is the task arena of Options::threads
+// (while the count stays the same). One frame at a time per Renderer; the images are the same
+// as render()'s.
 class Renderer {
  public:
   Renderer();
@@ -68,6 +70,7 @@ class Renderer {
 
  private:
   std::unique_ptr<detail::Workspace> workspace_;
+  std::unique_ptr<detail::Arena> arena_;  // when Options::threads > 0
 };
 
 // The targets this build can run on this CPU, best first (always ends with scalar).
