@@ -119,15 +119,16 @@ void world_vertices(Draw& draw, const Vec3& eye) {
                     });
   auto pos = [&](std::size_t v) { return Vec3(draw.positions[v] - eye); };
 
-  draw.vertices.clear();
   if (draw.shading == model::Shading::flat) {
     // Flat: lit once per triangle at p0 with the face normal.
+    draw.vertices.clear();
     for (const auto& t : mesh.triangles)
       draw.vertices.push_back({pos(t[0]), face_normal(pos(t[0]), pos(t[1]), pos(t[2]))});
     return;
   }
   if (object.normals == model::NormalSource::face) {
     draw.per_corner = true;
+    draw.vertices.clear();
     for (const auto& t : mesh.triangles) {
       const Vec3 n = face_normal(pos(t[0]), pos(t[1]), pos(t[2]));
       for (int c = 0; c < 3; ++c) draw.vertices.push_back({pos(t[c]), n});
@@ -139,6 +140,8 @@ void world_vertices(Draw& draw, const Vec3& eye) {
     given = &mesh.file_normals;
   else if (object.normals == model::NormalSource::analytic && !mesh.analytic_normals.empty())
     given = &mesh.analytic_normals;
+  // Resized, not cleared: a frame of the same mesh constructs (zeroes) nothing; every vertex
+  // is written below.
   draw.vertices.resize(count);
   if (given != nullptr) {
     // By the inverse transpose of the transform's upper 3×3, renormalised.
