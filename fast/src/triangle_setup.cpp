@@ -6,6 +6,7 @@
 // of triangles count what they emit, the counts place every chunk in the output, and each
 // chunk writes its sub-triangles there in order (ascending primitive id, for any thread
 // count). Nothing is allocated per triangle; the output vectors keep their capacity.
+#include "clip.hpp"
 #include "frame.hpp"
 #include "span.hpp"
 
@@ -25,36 +26,6 @@ namespace shadeproof::fast::detail {
 namespace {
 
 using model::Vec3;
-
-// A polygon vertex: view-space position (x, y, w = depth) and its barycentric coordinates
-// with respect to the original triangle.
-struct ClipVertex {
-  double x, y, w;
-  double beta[3];
-  int corner;  // the original vertex it is (β = e_corner), or −1 for a vertex made by clipping
-};
-
-// Sutherland–Hodgman against w ≥ near. A vertex on edge (a, b) is a + s·(b − a),
-// s = (near − w_a)/(w_b − w_a); it keeps the original triangle's barycentrics.
-int clip_near(const ClipVertex in[3], double near_plane, ClipVertex out[4]) {
-  int n = 0;
-  for (int i = 0; i < 3; ++i) {
-    const ClipVertex& a = in[i];
-    const ClipVertex& b = in[(i + 1) % 3];
-    const bool a_in = a.w >= near_plane, b_in = b.w >= near_plane;
-    if (a_in) out[n++] = a;
-    if (a_in != b_in) {
-      const double s = (near_plane - a.w) / (b.w - a.w);
-      ClipVertex& v = out[n++];
-      v.x = a.x + s * (b.x - a.x);
-      v.y = a.y + s * (b.y - a.y);
-      v.w = near_plane;
-      for (int k = 0; k < 3; ++k) v.beta[k] = a.beta[k] + s * (b.beta[k] - a.beta[k]);
-      v.corner = -1;
-    }
-  }
-  return n;
-}
 
 constexpr std::int64_t kGuardBand = std::int64_t{1} << 24;
 

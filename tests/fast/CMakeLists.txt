@@ -4,8 +4,11 @@ add_executable(fast_tests
   raster_test.cpp
   shading_test.cpp
   targets_test.cpp
-  hooks_test.cpp)
-target_include_directories(fast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  hooks_test.cpp
+  clip_test.cpp)
+# clip_test.cpp checks one internal function of the set-up directly (fast/src/clip.hpp).
+target_include_directories(fast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/fast/src)
 target_link_libraries(fast_tests PRIVATE shadeproof::fast shadeproof::model GTest::gtest_main
   shadeproof::warnings)
 if(TARGET shadeproof::reference)
