@@ -130,27 +130,6 @@ HWY_INLINE VF<D> BarycentricLerp(VF<D> b0, VF<D> b1, VF<D> b2, VF<D> a0, VF<D> a
   return hn::MulAdd(b0, a0, hn::MulAdd(b1, a1, hn::Mul(b2, a2)));
 }
 
-// Σ bᵢ·aᵢ as an unevaluated pair hi + *lo (the accurate mode's Phong normal components): every
-// product's rounding error (ProductError) and every partial sum's (TwoSumError) recovered, as
-// in DotCompensated, then hi = fl(s + e) and *lo its exact remainder, so that hi + *lo equals
-// Σ bᵢaᵢ of the given floats to ≤ 9u²·Σ|bᵢaᵢ| < 2⁻⁴⁴·Σ|bᵢaᵢ| (u = 2⁻²⁴; the four additions
-// of the error terms; |*lo| ≤ ½ ulp of hi). hi alone is within ½ ulp of that; but a
-// normal's rounding to float is what a grazing light (N·L ~ 0.02) magnifies ~1/(N·L) times,
-// so the cosine should be formed from the pair. Finite inputs, |bᵢaᵢ| < 2¹⁰⁰, no underflow.
-template <class D>
-HWY_INLINE VF<D> BarycentricLerpPair(VF<D> b0, VF<D> b1, VF<D> b2, VF<D> a0, VF<D> a1, VF<D> a2,
-                                     VF<D>* lo) {
-  const VF<D> p0 = hn::Mul(b0, a0), p1 = hn::Mul(b1, a1), p2 = hn::Mul(b2, a2);
-  const VF<D> s1 = hn::Add(p1, p2);
-  const VF<D> s = hn::Add(p0, s1);
-  const VF<D> e = hn::Add(hn::Add(TwoSumError<D>(p1, p2, s1), TwoSumError<D>(p0, s1, s)),
-                          hn::Add(hn::Add(ProductError<D>(b0, a0, p0), ProductError<D>(b1, a1, p1)),
-                                  ProductError<D>(b2, a2, p2)));
-  const VF<D> hi = hn::Add(s, e);
-  *lo = TwoSumError<D>(s, e, hi);
-  return hi;
-}
-
 // Perspective-correct weights b′ᵢ = (bᵢ/wᵢ)/Σⱼ(bⱼ/wⱼ), from qᵢ = bᵢ/wᵢ and q_sum = Σⱼ qⱼ
 // as the rasterizer's planes give them: b′ᵢ = qᵢ·(1/q_sum), the reciprocal correctly
 // rounded in both modes (it is also the depth w, whose bits coverage must not depend on)
@@ -276,7 +255,7 @@ HWY_INLINE ScaledVector<D> ScaleForCosine(D d, const V3<D>& a) {
 // b may be given as an unevaluated sum b + b_lo (|b_lo| ≤ ulp(b), e.g. S − P as the rounded
 // difference and its error), its dot product then added: a cosine near 0 (grazing light)
 // keeps the accuracy of the pair, not of b rounded.
-// a may be given prepared (ScaleForCosine): the same operations, so the same bits.
+// a comes prepared by ScaleForCosine (once per point for the normal).
 template <class D>
 HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const V3<D>& b,
                                const V3<D>* b_lo = nullptr) {
@@ -290,10 +269,6 @@ HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const V3<D>& b,
   VF<D> dot = DotCompensated<D>(a.w, wb);
   if (b_lo != nullptr) dot = hn::Add(dot, Dot<D>(a.w, Scale3<D>(sb, *b_lo)));
   return hn::IfThenElseZero(nonzero, hn::Div(dot, safe));
-}
-template <class D>
-HWY_INLINE VF<D> CosineBetween(D d, const V3<D>& a, const V3<D>& b, const V3<D>* b_lo = nullptr) {
-  return CosineBetween(d, ScaleForCosine(d, a), b, b_lo);
 }
 
 // Lambert's diffuse factor max(N·L, 0). Exact given N·L.
@@ -423,63 +398,6 @@ HWY_INLINE VF<D> SinSquared(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH) {
   } else {
     return hn::NegMulAdd(NoH, NoH, hn::Set(d, 1.0f));
   }
-}
-
-// tan²α = |N × W|²/(N·W)² for the angle α between N and the half vector's direction
-// W = a/|a| + b/|b| (a = S − P toward the light, b = E − P toward the eye), on double lanes
-// (v: N, a, b, three components each). −1 where N·W ≤ 0 (α ≥ 90°).
-template <class DD>
-HWY_INLINE hn::Vec<DD> TanSquaredHalfwayLanes(DD dd, const hn::Vec<DD>* v) {
-  const auto one = hn::Set(dd, 1.0);
-  auto inverse_length = [&](int k) {
-    return hn::Div(one, hn::Sqrt(hn::MulAdd(v[k], v[k], hn::MulAdd(v[k + 1], v[k + 1],
-                                                                    hn::Mul(v[k + 2], v[k + 2])))));
-  };
-  const auto ia = inverse_length(3), ib = inverse_length(6);
-  hn::Vec<DD> w[3];
-  for (int i = 0; i < 3; ++i) w[i] = hn::MulAdd(v[3 + i], ia, hn::Mul(v[6 + i], ib));
-  const auto cos_term = hn::MulAdd(v[0], w[0], hn::MulAdd(v[1], w[1], hn::Mul(v[2], w[2])));
-  const auto cx = hn::MulSub(v[1], w[2], hn::Mul(v[2], w[1]));
-  const auto cy = hn::MulSub(v[2], w[0], hn::Mul(v[0], w[2]));
-  const auto cz = hn::MulSub(v[0], w[1], hn::Mul(v[1], w[0]));
-  const auto sin_term = hn::MulAdd(cx, cx, hn::MulAdd(cy, cy, hn::Mul(cz, cz)));
-  const auto t = hn::Div(sin_term, hn::Mul(cos_term, cos_term));
-  return hn::IfThenElse(hn::Gt(cos_term, hn::Zero(dd)), t, hn::Set(dd, -1.0));
-}
-
-// The accurate Cook–Torrance distributions' tan²α (α the angle between N and H), from the
-// vectors before any rounding to unit length: N = N_hi + N_lo (the interpolated normal as a
-// pair, BarycentricLerpPair), a = S − P as its pair, b = E − P; each pair summed and
-// everything formed in double (W = a/|a| + b/|b|, then |N × W|²/(N·W)²), rounded once to
-// float. In float, the roundings of the unit L, V, of L + V and of N each tilt H or N by up
-// to ~2⁻²⁴ rad, which tan²α feels as 2·2⁻²⁴/α relative and D as t/m² times that (Beckmann:
-// ~6 ulp from L + V alone at α = 0.19, m = 0.1). Here: ≤ 0.5 ulp + ~2⁻⁵⁰/α relative (the
-// double roundings, amplified as α → 0). Finite inputs with |a|, |b| > 0 and no overflow in
-// their squares; −1 where N·H ≤ 0.
-template <class D>
-HWY_INLINE VF<D> TanSquaredHalfway(D d, const V3<D>& N, const V3<D>& N_lo, const V3<D>& a,
-                                   const V3<D>& a_lo, const V3<D>& b) {
-  const VF<D> zero = hn::Zero(d);
-  const VF<D> hi[9] = {N.x, N.y, N.z, a.x, a.y, a.z, b.x, b.y, b.z};
-  const VF<D> lo[9] = {N_lo.x, N_lo.y, N_lo.z, a_lo.x, a_lo.y, a_lo.z, zero, zero, zero};
-#if HWY_TARGET == HWY_SCALAR
-  const hn::Rebind<double, D> dd;
-  hn::Vec<decltype(dd)> v[9];
-  for (int k = 0; k < 9; ++k) v[k] = hn::Add(hn::PromoteTo(dd, hi[k]), hn::PromoteTo(dd, lo[k]));
-  return hn::DemoteTo(d, TanSquaredHalfwayLanes(dd, v));
-#else
-  const hn::Half<D> dh;
-  const hn::Rebind<double, decltype(dh)> dd;
-  hn::Vec<decltype(dd)> vl[9], vu[9];
-  for (int k = 0; k < 9; ++k) {
-    vl[k] = hn::Add(hn::PromoteTo(dd, hn::LowerHalf(dh, hi[k])),
-                    hn::PromoteTo(dd, hn::LowerHalf(dh, lo[k])));
-    vu[k] = hn::Add(hn::PromoteTo(dd, hn::UpperHalf(dh, hi[k])),
-                    hn::PromoteTo(dd, hn::UpperHalf(dh, lo[k])));
-  }
-  return hn::Combine(d, hn::DemoteTo(dh, TanSquaredHalfwayLanes(dd, vu)),
-                     hn::DemoteTo(dh, TanSquaredHalfwayLanes(dd, vl)));
-#endif
 }
 
 // Beckmann's distribution D = exp(−tan²α/m²)/(π m² cos⁴α), cos α = N·H, m the roughness in
