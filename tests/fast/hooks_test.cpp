@@ -67,9 +67,9 @@ TEST_P(HooksTest, FixedBoundsHold) {
   }
 }
 
-// hooks::shade runs the draw's own kernel with the frame's parameters: a light along N on a
-// diffuse material with emission gives E + Kd⊗Id exactly (every product and sum exact).
-TEST_P(HooksTest, ShadeIsTheLightingEquationOfTheScene) {
+// One object of a diffuse, emitting material (Kd = (0.5, 0.25, 1), E = (0.25, 0.5, 0)) under
+// one directional light along −z (L = (0, 0, 1), Id = (1, 1, 0.5)), infinite viewer.
+model::Scene lit_emitting_scene() {
   model::Scene scene;
   scene.path = "hooks_test";
   scene.viewer = model::Viewer::infinite;
@@ -79,9 +79,16 @@ TEST_P(HooksTest, ShadeIsTheLightingEquationOfTheScene) {
   scene.objects.emplace_back();
   model::Light light;
   light.type = model::LightType::directional;
-  light.direction = {0, 0, -1};  // L = (0, 0, 1)
+  light.direction = {0, 0, -1};
   light.diffuse = {1, 1, 0.5};
   scene.lights.push_back(light);
+  return scene;
+}
+
+// hooks::shade runs the draw's own kernel with the frame's parameters: a light along N on a
+// diffuse material with emission gives E + Kd⊗Id exactly (every product and sum exact).
+TEST_P(HooksTest, ShadeIsTheLightingEquationOfTheScene) {
+  model::Scene scene = lit_emitting_scene();
   const float P[3] = {0, 0, -1}, N[3] = {0, 0, 2};  // N as given; the kernel normalises it
   for (Mode mode : {Mode::accurate, Mode::fast}) {
     float rgb[3] = {-1, -1, -1};
@@ -157,20 +164,9 @@ TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
 // A non-finite normal gives a NaN pixel (counted by the render as non-finite), not the
 // emission colour that max(N·L, 0) = 0 would leave.
 TEST_P(HooksTest, ShadeOfANonFiniteNormalIsNaN) {
-  model::Scene scene;
-  scene.path = "hooks_test";
-  scene.viewer = model::Viewer::infinite;
-  scene.materials.emplace_back();
-  scene.materials[0].diffuse = {0.5, 0.25, 1};
+  model::Scene scene = lit_emitting_scene();
   scene.materials[0].specular = {0.5, 0.5, 0.5};
   scene.materials[0].shininess = 20;
-  scene.materials[0].emission = {0.25, 0.5, 0};
-  scene.objects.emplace_back();
-  model::Light light;
-  light.type = model::LightType::directional;
-  light.direction = {0, 0, -1};
-  light.diffuse = {1, 1, 0.5};
-  scene.lights.push_back(light);
   const float P[3] = {0, 0, -1};
   const float bad[3][3] = {{NAN, 0, 1}, {0, INFINITY, 1}, {0, 0, -INFINITY}};
   for (const auto& N : bad)

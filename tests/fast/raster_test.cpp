@@ -191,9 +191,8 @@ TEST_P(RasterTest, EqualDepthLowerIdWins) {
   EXPECT_EQ(image.id[image.index(10, 10)], 1u);
 }
 
-// Identical pixels for any thread count (a scene spanning many tiles, Phong-shaded).
-TEST_P(RasterTest, ThreadCountDoesNotChangePixels) {
-  model::Scene s = square_view_scene(200);
+// A plastic material (Blinn n = 20) and one point light in front of the screen plane.
+void add_plastic_and_light(model::Scene& s) {
   model::Material m;
   m.diffuse = {0.7, 0.5, 0.3};
   m.specular = {0.3, 0.3, 0.3};
@@ -201,8 +200,14 @@ TEST_P(RasterTest, ThreadCountDoesNotChangePixels) {
   s.materials.push_back(m);
   model::Light light;
   light.position = {0.3, 0.4, 1.5};
-  light.attenuation.form = model::AttenuationForm::inverse_square;
   s.lights.push_back(light);
+}
+
+// Identical pixels for any thread count (a scene spanning many tiles, Phong-shaded).
+TEST_P(RasterTest, ThreadCountDoesNotChangePixels) {
+  model::Scene s = square_view_scene(200);
+  add_plastic_and_light(s);
+  s.lights[0].attenuation.form = model::AttenuationForm::inverse_square;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.2, 1.2), z(-0.5, 0.2);
   std::vector<Vec3> p;
@@ -275,22 +280,14 @@ TEST_P(RasterTest, ChunkedSetUpKeepsPrimitiveOrder) {
 // fewer triangles, other shading, another size) leave no trace in the next one.
 TEST_P(RasterTest, ReusedRendererGivesFreshImages) {
   model::Scene phong = square_view_scene(96);
-  model::Material m;
-  m.diffuse = {0.7, 0.5, 0.3};
-  m.specular = {0.3, 0.3, 0.3};
-  m.shininess = 20;
-  phong.materials.push_back(m);
-  model::Light light;
-  light.position = {0.3, 0.4, 1.5};
-  phong.lights.push_back(light);
+  add_plastic_and_light(phong);
   {
     auto [p, tris] = screen_grid(6, 96);
     for (auto& v : p) v.z() = 0.1 * std::sin(3 * v.x()) * std::cos(2 * v.y());
     phong.objects.push_back(mesh_object(p, tris));
   }
   model::Scene gouraud = square_view_scene(160);
-  gouraud.materials.push_back(m);
-  gouraud.lights.push_back(light);
+  add_plastic_and_light(gouraud);
   {
     auto [p, tris] = screen_grid(40, 160);
     for (auto& v : p) v.z() = -0.2 * v.x() * v.y();
