@@ -17,11 +17,6 @@
 namespace shadeproof::povray::test {
 namespace {
 
-std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
 
 TEST(PovrayTirFacts, TotalInternalReflectionIsWeightedOneNotTheTransmit) {
   SHADEPROOF_REQUIRE_POVRAY();
@@ -32,14 +27,7 @@ TEST(PovrayTirFacts, TotalInternalReflectionIsWeightedOneNotTheTransmit) {
   const double fov = 20.0;  // vertical: ±70° horizontally at aspect 16, enough for TIR
   const std::string sdl =
       header_sdl("<1,1,1>", 10) + camera_sdl(fov, w, h) +
-      "sky_sphere { pigment { average pigment_map {\n"
-      " [1 function { x*0.5+0.5 } color_map { [0 rgb 0] [1 rgb <3,0,0>] }]\n"
-      " [1 function { y*0.5+0.5 } color_map { [0 rgb 0] [1 rgb <0,3,0>] }]\n"
-      " [1 function { z*0.5+0.5 } color_map { [0 rgb 0] [1 rgb <0,0,3>] }] } } }\n"
-      "intersection { plane { <0,0,1>, 0 } plane { " + vec(bottom) + ", " + number(offset) +
-      " }\n no_shadow texture { pigment { rgbt <1,1,1,0.5> } "
-      "finish { ambient 0 emission 0 diffuse 0 phong 0 specular 0 reflection 0 } }\n"
-      " interior { ior 1.5 } }\n";
+      wedge_under_direction_sky_sdl(bottom, offset, t);
   const auto image = run_sdl(sdl, w, h, OutputFormat::png16, Options{});
   int tir_pixels = 0;
   double worst_ours = 0;  // how far our refract·trace(R_v) weighting would be at TIR pixels

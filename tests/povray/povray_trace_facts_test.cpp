@@ -109,21 +109,12 @@ TEST(PovrayTraceFacts, RefractionFollowsSnellAndTotalInternalReflectionReflects)
   SHADEPROOF_REQUIRE_POVRAY();
   const double eta = 1.5, alpha = 35 * std::numbers::pi / 180;
   const V3 bottom(std::sin(alpha), 0, -std::cos(alpha));  // outward, through (0,0,−1)
-  const double bottom_offset = bottom.dot(V3(0, 0, -1));
+  const double offset = bottom.dot(V3(0, 0, -1));
   const int w = 16, h = 1;
   const double fov = 20.0;  // vertical: ±70° horizontally at aspect 16, enough for TIR
   const std::string sdl =
       header_sdl("<1,1,1>", 10) + camera_sdl(fov, w, h) +
-      "sky_sphere { pigment { average pigment_map {\n"
-      " [1 function { x*0.5+0.5 } color_map { [0 rgb 0] [1 rgb <3,0,0>] }]\n"
-      " [1 function { y*0.5+0.5 } color_map { [0 rgb 0] [1 rgb <0,3,0>] }]\n"
-      " [1 function { z*0.5+0.5 } color_map { [0 rgb 0] [1 rgb <0,0,3>] }] } } }\n"
-      "intersection { plane { <0,0,1>, 0 } plane { " + vec(bottom) + ", " +
-      std::to_string(bottom_offset) + " }\n no_shadow texture { pigment { rgbt <1,1,1,1> } "
-      "finish { ambient 0 emission 0 diffuse 0 phong 0 specular 0 reflection 0 } }\n"
-      " interior { ior 1.5 } }\n";
-  // std::to_string keeps 6 decimals: the wedge below uses exactly that offset.
-  const double offset = std::stod(std::to_string(bottom_offset));
+      wedge_under_direction_sky_sdl(bottom, offset, 1);
   const auto image = run_sdl(sdl, w, h, OutputFormat::png16, Options{});
   int tir_pixels = 0;
   for (int i = 0; i < w; ++i) {
