@@ -22,14 +22,21 @@ namespace {
 
 using detail::Backend;
 
-// Flops per pixel-light of the Blinn kernel with an attenuated point light, counted from the
-// operations it executes (an FMA is 2, sqrt/div/compare/select 1): L and its normalisation
-// 24, attenuation 6, N·L and Lambert 6, the ambient/diffuse terms 6, H and its normalisation
-// 24, N·H 5, δ = |N − H|²/2 9, the power 10 (n = 40 by squaring in double: the compare and
-// two selects, 1 − δ and six products, each double operation on half the lanes, so one flop
-// per pixel; the conversions not counted), the specular term and the sum 12. (With
-// Highway's Log1p and Exp, about 25 and 20, the power was 55.)
-constexpr double kBlinnFlopsPerPixelLight = 102;
+// Flops per pixel-light of the Blinn kernel with an attenuated point light (n = 40), per mode,
+// counted from the operations it executes (an FMA is 2; add, multiply, sqrt, div, min/max,
+// compare and select 1; conversions, bit operations on exponents and shuffles not counted;
+// an operation on double lanes counts for the two halves, so one per pixel).
+// Accurate 164: S − P as a TwoSum pair 42; its preparation for the cosine (max|·|, scaling,
+// length) 11 and |S − P| 1; attenuation 6; N·L by CosineBetween (DotCompensated 25, the low
+// part 9, lengths, guards and the division 7) 41; Lambert and the ambient/diffuse terms 7;
+// W = |S − P|·V + (S − P) 6, N·W 5; δ = |ℓN − W|²/(2‖W‖²) 19; the power 10 (compare and two
+// selects, 1 − δ, six products in double); N·H > 0 and N·L > 0 with their selects 4; the
+// specular terms 6 and the sum 6.
+// Fast 102: S − P 9; its normalisation with the length 17; attenuation 11; N·L 5; Lambert and
+// the terms 7; L + V 3, H = (L + V)/‖L + V‖ 16, N·H 5; δ 1; the power 12 (compare and two selects, the floor's compare and select, 1 − δ,
+// six products in float); N·H > 0 and N·L > 0 with their selects 4; the terms 6 and the sum 6.
+constexpr double kBlinnFlopsAccurate = 164;
+constexpr double kBlinnFlopsFast = 102;
 
 // This thread's CPU time in seconds: the peak is then measured like the kernel's rate (CPU
 // time), not shortened by whatever else the machine is running.
@@ -90,7 +97,7 @@ void BM_ShadeKernel(benchmark::State& state, Target target, detail::SpecKind spe
     static std::map<Target, double> peak;
     if (!peak.count(target)) peak[target] = fma_peak_flops(*b);
     state.counters["fma_peak_fraction"] = benchmark::Counter(
-        pixel_lights * kBlinnFlopsPerPixelLight / peak[target], benchmark::Counter::kIsRate);
+        pixel_lights * (accurate ? kBlinnFlopsAccurate : kBlinnFlopsFast) / peak[target], benchmark::Counter::kIsRate);
   }
   state.SetLabel(std::string(b->name) + " " + detail::kernel_name(draw.key));
 }

@@ -3,6 +3,7 @@
 // types (those live in the -inl.h kernels).
 #pragma once
 
+#include "exponent.hpp"
 #include "shadeproof/fast/fast_renderer.hpp"
 #include "shadeproof/model/scene.hpp"
 
@@ -50,7 +51,7 @@ struct DrawParams {
   bool two_sided = false;
   bool environment = false;  // reflect > 0 or refract > 0, with a sky
   float base[3] = {0, 0, 0};  // E + Ka⊗Ia (the terms independent of the lights)
-  float shininess = 1;
+  Exponent shininess;  // prepared once per draw (exponent.hpp)
   float roughness = 0.3f;
   float f0[3] = {0.04f, 0.04f, 0.04f};
   float eta[3] = {1.5f, 1.5f, 1.5f};  // exact Fresnel: η = (1 + √F0)/(1 − √F0) per channel

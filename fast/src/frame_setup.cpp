@@ -70,7 +70,7 @@ DrawParams draw_params(const model::Scene& scene, const model::Material& m,
                   (m.reflect > 0 || m.refract > 0);
   store(p.base, m.emission + m.ambient.cwiseProduct(scene.global_ambient));
   if (SHADEPROOF_FAULT(kEmissionOmitted)) store(p.base, m.ambient.cwiseProduct(scene.global_ambient));
-  p.shininess = static_cast<float>(m.shininess);
+  p.shininess = prepare_exponent(static_cast<float>(m.shininess));
   p.roughness = static_cast<float>(m.cook_torrance.roughness);
   store(p.f0, m.cook_torrance.f0);
   for (int c = 0; c < 3; ++c) {

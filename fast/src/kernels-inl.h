@@ -12,6 +12,7 @@
 #define SHADEPROOF_FAST_KERNELS_INL_H_
 #endif
 
+#include "exponent.hpp"
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
 #include <cstdint>
@@ -231,19 +232,40 @@ HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
   }
 }
 
-// A vector prepared for CosineBetween: scaled by a power of two near 1/max|aᵢ| (exact), its
-// correctly rounded length, and max|aᵢ| (0 for the zero vector). Formed once per point for
-// the normal, whose cosines with V and every light use it.
+// A vector prepared for CosineBetween: scaled by a power of two s near 1/max|aᵢ| (exact), the
+// correctly rounded length of the scaled vector, max|aᵢ| (0 for the zero vector) and s. Formed
+// once per point for the normal, whose cosines with V and every light use it, and once per
+// point and light for S − P, whose unit vector and length (UnitOf, LengthOf) come from it too.
 template <class D>
 struct ScaledVector {
   V3<D> w;
-  VF<D> length, max_abs;
+  VF<D> length, max_abs, scale;
 };
 template <class D>
 HWY_INLINE ScaledVector<D> ScaleForCosine(D d, const V3<D>& a) {
   const VF<D> ma = hn::Max(hn::Abs(a.x), hn::Max(hn::Abs(a.y), hn::Abs(a.z)));
-  const V3<D> wa = Scale3<D>(InversePowerOfTwo(d, ma), a);
-  return {wa, hn::Sqrt(Dot<D>(wa, wa)), ma};
+  const VF<D> s = InversePowerOfTwo(d, ma);
+  const V3<D> wa = Scale3<D>(s, a);
+  return {wa, hn::Sqrt(Dot<D>(wa, wa)), ma, s};
+}
+
+// a/|a| from its prepared form: the same bits as Normalize<accurate>(a) (the same scaling,
+// length and divisions), ≤ 2.5 ulp per component. The zero vector gives 0.
+template <class D>
+HWY_INLINE V3<D> UnitOf(D d, const ScaledVector<D>& a) {
+  const auto nonzero = hn::Gt(a.max_abs, hn::Zero(d));
+  return {hn::IfThenElseZero(nonzero, hn::Div(a.w.x, a.length)),
+          hn::IfThenElseZero(nonzero, hn::Div(a.w.y, a.length)),
+          hn::IfThenElseZero(nonzero, hn::Div(a.w.z, a.length))};
+}
+
+// |a| from its prepared form: the same bits as Normalize<accurate>'s length (its division by
+// the power of two s is exact, so it is the multiplication by 1/s, also a power of two).
+template <class D>
+HWY_INLINE VF<D> LengthOf(D d, const ScaledVector<D>& a) {
+  const hn::RebindToSigned<D> di;
+  const auto exponent = hn::And(hn::BitCast(di, a.max_abs), hn::Set(di, 0x7F800000));
+  return hn::Mul(a.length, hn::BitCast(d, exponent));  // 2^e·|s·a|, s = 2^−e
 }
 
 // The cosine of the angle between a and b, a·b/(|a||b|), from the vectors as given rather
@@ -255,19 +277,17 @@ HWY_INLINE ScaledVector<D> ScaleForCosine(D d, const V3<D>& a) {
 // b may be given as an unevaluated sum b + b_lo (|b_lo| ≤ ulp(b), e.g. S − P as the rounded
 // difference and its error), its dot product then added: a cosine near 0 (grazing light)
 // keeps the accuracy of the pair, not of b rounded.
-// a comes prepared by ScaleForCosine (once per point for the normal).
+// Both come prepared by ScaleForCosine (once per point for the normal; once per light for
+// S − P, whose unit vector and length use the same preparation).
 template <class D>
-HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const V3<D>& b,
+HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const ScaledVector<D>& b,
                                const V3<D>* b_lo = nullptr) {
   const VF<D> zero = hn::Zero(d);
-  const VF<D> mb = hn::Max(hn::Abs(b.x), hn::Max(hn::Abs(b.y), hn::Abs(b.z)));
-  const VF<D> sb = InversePowerOfTwo(d, mb);
-  const V3<D> wb = Scale3<D>(sb, b);
-  const VF<D> lengths = hn::Mul(a.length, hn::Sqrt(Dot<D>(wb, wb)));
-  const auto nonzero = hn::And(hn::Gt(a.max_abs, zero), hn::Gt(mb, zero));
+  const VF<D> lengths = hn::Mul(a.length, b.length);
+  const auto nonzero = hn::And(hn::Gt(a.max_abs, zero), hn::Gt(b.max_abs, zero));
   const VF<D> safe = hn::IfThenElse(nonzero, lengths, hn::Set(d, 1.0f));
-  VF<D> dot = DotCompensated<D>(a.w, wb);
-  if (b_lo != nullptr) dot = hn::Add(dot, Dot<D>(a.w, Scale3<D>(sb, *b_lo)));
+  VF<D> dot = DotCompensated<D>(a.w, b.w);
+  if (b_lo != nullptr) dot = hn::Add(dot, Dot<D>(a.w, Scale3<D>(b.scale, *b_lo)));
   return hn::IfThenElseZero(nonzero, hn::Div(dot, safe));
 }
 
@@ -277,24 +297,24 @@ HWY_INLINE VF<D> Lambert(D d, VF<D> NoL) {
   return hn::Max(NoL, hn::Zero(d));
 }
 
-// The largest exponent PowOneMinus raises to by squaring: integer n in [1, 2²⁰] (20 squarings
-// at most; the suite's shininesses are integers, up to 10⁵).
-inline constexpr float kMaxSquaringExponent = 1048576.0f;
-
-// xᵏ for an integer k ≥ 1 by binary exponentiation (repeated squaring), in the precision of x:
-// ⌊log₂k⌋ squarings and popcount(k) − 1 further products, branching on the scalar k's bits
-// (once per vector, the same for all lanes). With u the unit roundoff of x's type the relative
-// error is ≤ (k − 1)u to first order: x^(2ⁱ) carries (2ⁱ − 1)u after i squarings, and the
-// products of the set bits' powers add theirs and one u each. 0 and underflow give 0.
-template <class V>
-HWY_INLINE V PowBySquaring(V x, std::uint32_t k) {
-  while ((k & 1u) == 0) x = hn::Mul(x, x), k >>= 1;  // the lowest set bit's power
-  V r = x;
+// xᵏ for an integer k ≥ 1 by binary exponentiation (repeated squaring), in the precision of the
+// lanes, of every vector of x[] at once (independent chains, one loop: the scalar k's bits are
+// tested once for all of them, the same for all lanes): ⌊log₂k⌋ squarings and popcount(k) − 1
+// further products. With u the unit roundoff of the lanes' type the relative error is ≤ (k − 1)u
+// to first order: x^(2ⁱ) carries (2ⁱ − 1)u after i squarings, and the products of the set bits'
+// powers add theirs and one u each. 0 and underflow give 0.
+template <class V, std::size_t M>
+HWY_INLINE void PowBySquaring(V (&x)[M], std::uint32_t k) {
+  for (; (k & 1u) == 0; k >>= 1)  // the lowest set bit's power
+    for (V& v : x) v = hn::Mul(v, v);
+  V r[M];
+  for (std::size_t i = 0; i < M; ++i) r[i] = x[i];
   for (k >>= 1; k != 0; k >>= 1) {
-    x = hn::Mul(x, x);
-    if ((k & 1u) != 0) r = hn::Mul(r, x);
+    for (V& v : x) v = hn::Mul(v, v);
+    if ((k & 1u) != 0)
+      for (std::size_t i = 0; i < M; ++i) r[i] = hn::Mul(r[i], x[i]);
   }
-  return r;
+  for (std::size_t i = 0; i < M; ++i) x[i] = r[i];
 }
 
 // (1 − δ)ᵏ of float lanes δ in [0, 1] and an integer 1 ≤ k ≤ 2²⁰, formed in double and rounded
@@ -306,47 +326,62 @@ template <class D>
 HWY_INLINE VF<D> PowOneMinusInDouble(D d, VF<D> delta, std::uint32_t k) {
 #if HWY_TARGET == HWY_SCALAR
   const hn::Rebind<double, D> dd;
-  return hn::DemoteTo(d, PowBySquaring(hn::Sub(hn::Set(dd, 1.0), hn::PromoteTo(dd, delta)), k));
+  using VD = hn::Vec<decltype(dd)>;
+  VD x[1] = {hn::Sub(hn::Set(dd, 1.0), hn::PromoteTo(dd, delta))};
+  PowBySquaring(x, k);
+  return hn::DemoteTo(d, x[0]);
 #else
   const hn::Half<D> dh;
   const hn::Rebind<double, decltype(dh)> dd;
-  const auto one = hn::Set(dd, 1.0);
-  const auto lo = PowBySquaring(hn::Sub(one, hn::PromoteTo(dd, hn::LowerHalf(dh, delta))), k);
-  const auto hi = PowBySquaring(hn::Sub(one, hn::PromoteTo(dd, hn::UpperHalf(dh, delta))), k);
-  return hn::Combine(d, hn::DemoteTo(dh, hi), hn::DemoteTo(dh, lo));
+  using VD = hn::Vec<decltype(dd)>;
+  const VD one = hn::Set(dd, 1.0);
+  VD x[2] = {hn::Sub(one, hn::PromoteTo(dd, hn::LowerHalf(dh, delta))),
+             hn::Sub(one, hn::PromoteTo(dd, hn::UpperHalf(dh, delta)))};
+  PowBySquaring(x, k);
+  return hn::Combine(d, hn::DemoteTo(dh, x[1]), hn::DemoteTo(dh, x[0]));
 #endif
 }
 
-// n as the exponent of PowBySquaring, or 0 where n is not an integer in [1, 2²⁰].
-inline std::uint32_t SquaringExponent(float n) {
-  if (!(n >= 1.0f && n <= kMaxSquaringExponent)) return 0;
-  const auto k = static_cast<std::uint32_t>(n);
-  return static_cast<float>(k) == n ? k : 0;
+// (1 − δ)ᵏ in float (the fast mode): x = 1 − δ rounded (≤ u relative: exact for δ ≥ ½, else
+// half an ulp of x ≥ ½), then squared in float, ≤ (k − 1)u more: ≤ 0.5 + (exp((2k − 1)·u) − 1)/u
+// ulp in all (the rounding of x amplified k times, and the squarings'). x ≤ e.floor gives 0
+// (a result below 2⁻¹²⁰; exponent.hpp), so that no partial power is subnormal.
+template <class D>
+HWY_INLINE VF<D> PowOneMinusInFloat(D d, VF<D> delta, const detail::Exponent& e) {
+  const VF<D> x = hn::Sub(hn::Set(d, 1.0f), delta);
+  VF<D> p[1] = {hn::IfThenElseZero(hn::Gt(x, hn::Set(d, e.floor)), x)};
+  PowBySquaring(p, e.k);
+  return p[0];
 }
 
 // (1 − δ)ⁿ for δ in [0, 1], n > 0 (a specular power written around 1, where it is
-// ill-conditioned in the cosine but not in δ); δ ≥ 1 gives 0. Integer n ≤ 2²⁰, both modes:
-// by squaring in double (PowOneMinusInDouble), ≤ 0.5 + n·2⁻²⁹ ulp. In float the powers of
-// small 1 − δ pass through the subnormals, each such product a slow assist (in fast mode
-// that cost more than the double's twice as many products); double's range keeps them
-// normal. Other n: accurate, exp(n·log1p(−δ)) with the product n·log1p(−δ) kept as an
-// unevaluated sum yh + yl (FMA two-product): ≤ 3 + 2|n·log1p(−δ)| ulp; fast,
-// exp(n·log(1 − δ)) (the rounding of 1 − δ amplified n times).
+// ill-conditioned in the cosine but not in δ); δ ≥ 1 gives 0. Integer n ≤ 2²⁰ (e.k ≠ 0):
+// by squaring in double (PowOneMinusInDouble), ≤ 0.5 + n·2⁻²⁹ ulp, where in float the powers
+// of small 1 − δ would pass through the subnormals (each such product a slow assist; double's
+// range keeps them normal); except the fast mode's n < 2¹⁰ (kFloatSquaringLimit), squared in
+// float (PowOneMinusInFloat), ≤ 0.5 + (exp((2n − 1)·u) − 1)/u ulp, results below 2⁻¹²⁰ given
+// as 0. Other n: accurate,
+// exp(n·log1p(−δ)) with the product n·log1p(−δ) kept as an unevaluated sum yh + yl (FMA
+// two-product): ≤ 3 + 2|n·log1p(−δ)| ulp; fast, exp(n·log(1 − δ)) (the rounding of 1 − δ
+// amplified n times).
 template <bool kAccurate, class D>
-HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, float n) {
+HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, const detail::Exponent& e) {
   const VF<D> one = hn::Set(d, 1.0f);
   const auto positive = hn::Lt(delta, one);
   // Lanes with δ ≥ 1 give 0; their argument is replaced by a harmless 0.
   const VF<D> safe = hn::IfThenElseZero(positive, delta);
-  const std::uint32_t k = SquaringExponent(n);
-  if (k != 0) return hn::IfThenElseZero(positive, PowOneMinusInDouble(d, safe, k));
-  const VF<D> vn = hn::Set(d, n);
+  if (e.k != 0) {
+    if (!kAccurate && e.k < detail::kFloatSquaringLimit)
+      return hn::IfThenElseZero(positive, PowOneMinusInFloat(d, safe, e));
+    return hn::IfThenElseZero(positive, PowOneMinusInDouble(d, safe, e.k));
+  }
+  const VF<D> vn = hn::Set(d, e.n);
   if constexpr (kAccurate) {
     const VF<D> l = hn::Log1p(d, hn::Neg(safe));
     const VF<D> yh = hn::Mul(vn, l);
     const VF<D> yl = ProductError<D>(vn, l, yh);  // the exact rounding error of n·l
-    const VF<D> e = hn::Exp(d, yh);
-    return hn::IfThenElseZero(positive, hn::MulAdd(e, yl, e));
+    const VF<D> ex = hn::Exp(d, yh);
+    return hn::IfThenElseZero(positive, hn::MulAdd(ex, yl, ex));
   } else {
     const VF<D> x = hn::Sub(one, safe);
     return hn::IfThenElseZero(positive, hn::Exp(d, hn::Mul(vn, hn::Log(d, x))));
@@ -361,8 +396,8 @@ HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, float n) {
 // identity is exact only for exactly unit vectors: float ones carry ~n ulp here as well);
 // fast: Δδ ≤ 6u‖R‖‖V‖ + u. As x → 0 (δ → 1) both grow as 1/x: 1 − δ cancels.
 template <bool kAccurate, class D>
-HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, float n) {
-  if (n == 0.0f) return hn::Set(d, 1.0f);
+HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, const detail::Exponent& n) {
+  if (n.n == 0.0f) return hn::Set(d, 1.0f);
   VF<D> delta;
   if constexpr (kAccurate) {
     const V3<D> diff = Sub3<D>(R, V);
@@ -373,15 +408,24 @@ HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, float n) {
   return PowOneMinus<kAccurate>(d, delta, n);
 }
 
-// Blinn's specular factor max(N·H, 0)ⁿ, with 1 − N·H = |N − H|²/2 in accurate mode (as in
-// PhongSpecular, and with its bound, x = N·H). N, H unit; n = 0 gives 1.
+// Blinn's specular factor max(N·H, 0)ⁿ, N unit. Accurate: H may be any positive multiple W of
+// the half vector (L + V unnormalised: its length cancels), and 1 − N·H = |N − Ŵ|²/2,
+// Ŵ = W/‖W‖, is formed as |ℓN − W|²/(2‖W‖²), ℓ = fl(√fl(W·W)), with the differences ℓNᵢ − Wᵢ
+// fused: ℓ's rounding ε enters δ as δ(1 + ε) + ε²/2 (N·(ℓN − W) = ℓδ), so
+// Δδ ≤ 10.5uδ + |‖N‖² − 1|/2 (ε ≤ 2u, the differences u each, their squares' sum 3u, W·W
+// 3u, the division 0.5u), with no term from W's length; x = N·Ŵ in the bound of PhongSpecular.
+// Fast: δ = 1 − N·H from the given NoH (H unit). n = 0 gives 1.
 template <bool kAccurate, class D>
-HWY_INLINE VF<D> BlinnSpecular(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH, float n) {
-  if (n == 0.0f) return hn::Set(d, 1.0f);
+HWY_INLINE VF<D> BlinnSpecular(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH,
+                                const detail::Exponent& n) {
+  if (n.n == 0.0f) return hn::Set(d, 1.0f);
   VF<D> delta;
   if constexpr (kAccurate) {
-    const V3<D> diff = Sub3<D>(N, H);
-    delta = hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff));
+    const VF<D> len2 = Dot<D>(H, H);
+    const VF<D> len = hn::Sqrt(len2);
+    const V3<D> diff = {hn::MulSub(len, N.x, H.x), hn::MulSub(len, N.y, H.y),
+                        hn::MulSub(len, N.z, H.z)};
+    delta = hn::Div(hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff)), len2);
   } else {
     delta = hn::Sub(hn::Set(d, 1.0f), NoH);
   }

@@ -91,6 +91,28 @@ HWY_INLINE V3<D> CookTorranceSpecular(D d, const DrawParams& p, const V3<D>& N, 
   return Scale3<D>(dg, F);
 }
 
+// Blinn's specular factor from W, a positive multiple of the half vector (L + V, or the
+// accurate kernel's |S − P|·V + (S − P) scaled): N·H > 0 decides where it is lit.
+// Accurate: BlinnSpecular takes W as it is (its length cancels; N·W has N·H's sign). Fast:
+// N·H of H = W/‖W‖ by the approximate reciprocal square root (measured: 1480 against 4880
+// times the floor on stiff_shininess_1e4 where N·H was formed as (N·W)/‖W‖, whose product
+// rounds once more after the cancellation-prone dot).
+template <bool kAccurate, class D>
+HWY_INLINE V3<D> BlinnOfHalfMultiple(D d, const DrawParams& p, const V3<D>& N, const V3<D>& W) {
+  VF<D> NoH, s;
+  if constexpr (kAccurate) {
+    NoH = Dot<D>(N, W);
+    s = BlinnSpecular<true>(d, N, W, NoH, p.shininess);
+  } else {
+    V3<D> H = Normalize<false>(d, W);
+    if (SHADEPROOF_FAULT(kHalfwayUnnormalised)) H = W;  // H = L + V
+    NoH = Dot<D>(N, H);
+    s = BlinnSpecular<false>(d, N, H, NoH, p.shininess);
+  }
+  s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), s);
+  return {s, s, s};
+}
+
 // The specular factor of one light at the lanes' points (zero where N·L ≤ 0 is applied by
 // the caller), per channel (Phong and Blinn give the same value in each).
 template <SpecKind kSpec, bool kAccurate, class D>
@@ -104,23 +126,19 @@ HWY_INLINE V3<D> Specular(D d, const DrawParams& p, const V3<D>& N, const V3<D>&
       R = Add3<D>(Scale3<D>(hn::Add(NoL, NoL), N), L);
     const VF<D> s = PhongSpecular<kAccurate>(d, R, V, p.shininess);
     return {s, s, s};
+  } else if constexpr (kSpec == SpecKind::blinn) {
+    return BlinnOfHalfMultiple<kAccurate>(d, p, N, Add3<D>(L, V));
   } else {
     const V3<D> L_plus_V = Add3<D>(L, V);
     V3<D> H = Normalize<kAccurate>(d, L_plus_V);
     if (SHADEPROOF_FAULT(kHalfwayUnnormalised)) H = Add3<D>(L, V);  // H = L + V
     const VF<D> NoH = Dot<D>(N, H);
-    if constexpr (kSpec == SpecKind::blinn) {
-      const VF<D> s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)),
-                                         BlinnSpecular<kAccurate>(d, N, H, NoH, p.shininess));
-      return {s, s, s};
-    } else {
-      const VF<D> VoH = Dot<D>(V, H);
-      const V3<D> s =
-          CookTorranceSpecular<kSpec, kAccurate>(d, p, N, H, L_plus_V, NoH, NoV, NoL, VoH);
-      const auto front = hn::Gt(NoV, hn::Zero(d));
-      return {hn::IfThenElseZero(front, s.x), hn::IfThenElseZero(front, s.y),
-              hn::IfThenElseZero(front, s.z)};
-    }
+    const VF<D> VoH = Dot<D>(V, H);
+    const V3<D> s =
+        CookTorranceSpecular<kSpec, kAccurate>(d, p, N, H, L_plus_V, NoH, NoV, NoL, VoH);
+    const auto front = hn::Gt(NoV, hn::Zero(d));
+    return {hn::IfThenElseZero(front, s.x), hn::IfThenElseZero(front, s.y),
+            hn::IfThenElseZero(front, s.z)};
   }
 }
 
@@ -161,34 +179,35 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
                                      : V3<D>{hn::LoadU(d, in[6] + i), hn::LoadU(d, in[7] + i),
                                              hn::LoadU(d, in[8] + i)};
     auto from = [&](const V3<D>& origin) { return Sub3<D>(Sub3<D>(origin, A), O); };  // origin − P
-    // The interpolated normal as given (accurate mode forms its cosines from it) and unit.
+    // The interpolated normal as given (accurate mode forms its cosines from it, prepared once
+    // per point: Ns) and unit: in accurate mode from the same preparation, the same bits as
+    // Normalize<true>. Likewise the direction to the eye.
     V3<D> Nraw = {hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)};
-    V3<D> Nrm = Normalize<kAccurate>(d, Nraw);
+    ScaledVector<D> Ns = {Nraw, zero, zero, zero};
+    V3<D> Nrm;
+    if constexpr (kAccurate) {
+      Ns = ScaleForCosine(d, Nraw);
+      Nrm = UnitOf(d, Ns);
+    } else {
+      Nrm = Normalize<false>(d, Nraw);
+    }
     if (SHADEPROOF_FAULT(kNormalNotRenormalised)) Nrm = Nraw;  // |N| < 1 inside a triangle
-    V3<D> V, to_eye = Nraw;
-    const V3<D> eye = {hn::Set(d, p.eye[0]), hn::Set(d, p.eye[1]), hn::Set(d, p.eye[2])};
     const V3<D> view_dir = {hn::Set(d, p.view_dir[0]), hn::Set(d, p.view_dir[1]),
                             hn::Set(d, p.view_dir[2])};
-    if constexpr (kGeneric) {
-      to_eye = p.local_viewer ? from(eye) : view_dir;
-      V = p.local_viewer ? Normalize<kAccurate>(d, to_eye) : view_dir;
-    } else if constexpr (kLocalViewer) {
-      to_eye = from(eye);
-      V = Normalize<kAccurate>(d, to_eye);
+    const bool local_viewer = kGeneric ? p.local_viewer : kLocalViewer;
+    const V3<D> to_eye = local_viewer ? from(V3<D>{hn::Set(d, p.eye[0]), hn::Set(d, p.eye[1]),
+                                                   hn::Set(d, p.eye[2])})
+                                      : view_dir;
+    V3<D> V = view_dir;
+    VF<D> NoV;
+    if constexpr (kAccurate) {
+      const ScaledVector<D> Es = ScaleForCosine(d, to_eye);
+      if (local_viewer) V = UnitOf(d, Es);
+      NoV = CosineBetween(d, Ns, Es);
     } else {
-      to_eye = view_dir;
-      V = view_dir;
+      if (local_viewer) V = Normalize<false>(d, to_eye);
+      NoV = Dot<D>(Nrm, V);
     }
-    // N·V and N·L: accurate mode from the unnormalised vectors (CosineBetween), which keeps
-    // their relative accuracy at grazing angles.
-    // The normal's scaling and length for them once per point, not per light.
-    ScaledVector<D> Ns = {Nraw, zero, zero};
-    if constexpr (kAccurate) Ns = ScaleForCosine(d, Nraw);
-    auto cosine = [&](const V3<D>& unit, const V3<D>& raw, const V3<D>* raw_lo = nullptr) {
-      if constexpr (kAccurate) return CosineBetween(d, Ns, raw, raw_lo);
-      else return Dot<D>(Nrm, unit);
-    };
-    VF<D> NoV = cosine(V, to_eye);
     if (kGeneric || p.two_sided) {  // two_sided: N ← −N where N·V < 0
       const auto back = hn::Lt(NoV, zero);
       Nrm = Select3<D>(back, Neg3<D>(Nrm), Nrm);
@@ -197,13 +216,19 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
       NoV = hn::Abs(NoV);
     }
     V3<D> I = {hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])};
+    // The accurate kernel needs no unit L for the diffuse term or Blinn (which takes the half
+    // vector unnormalised): its cosine and |S − P| come from S − P prepared once (Ls).
+    constexpr bool kUnitL = !kAccurate || kGeneric ||
+                            (kSpec != SpecKind::none && kSpec != SpecKind::blinn);
     for (const DrawLight& light : p.lights) {
       V3<D> L, to_light, to_light_lo = {zero, zero, zero};
+      ScaledVector<D> Ls;  // accurate: S − P (or the direction) prepared for its cosine
       VF<D> att = hn::Set(d, 1.0f);
       if (light.directional) {
         L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
              hn::Set(d, light.position[2])};
         to_light = L;
+        if constexpr (kAccurate) Ls = ScaleForCosine(d, L);
       } else {
         const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
                          hn::Set(d, light.position[2])};
@@ -229,7 +254,13 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
           // (fl(S) − A) + ((S − fl(S)) − O), rounded: the fast cosines use L alone.
           to_light = Add3<D>(Sub3<D>(S, A), Sub3<D>(S_lo, O));
         }
-        L = Normalize<kAccurate>(d, to_light, &dist);
+        if constexpr (kAccurate) {
+          Ls = ScaleForCosine(d, to_light);
+          dist = LengthOf(d, Ls);
+          if constexpr (kUnitL) L = UnitOf(d, Ls);  // = Normalize<true>(to_light)
+        } else {
+          L = Normalize<false>(d, to_light, &dist);
+        }
         if (kGeneric || light.attenuated) {
           const bool on = light.attenuated;
           att = Attenuation<kAccurate>(d, dist, on ? light.k0 : 1.0f, on ? light.k1 : 0.0f,
@@ -238,14 +269,24 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
             att = Attenuation<kAccurate>(d, dist, light.k0, light.k2, light.k1, light.att_max);
         }
       }
-      const VF<D> NoL = cosine(L, to_light, &to_light_lo);
+      VF<D> NoL;
+      if constexpr (kAccurate) NoL = CosineBetween(d, Ns, Ls, &to_light_lo);
+      else NoL = Dot<D>(Nrm, L);
       const VF<D> diffuse = SHADEPROOF_FAULT(kNdotLUnclamped) ? NoL : Lambert(d, NoL);
       V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
                     hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
                     hn::MulAdd(hn::Set(d, light.diffuse[2]), diffuse, hn::Set(d, light.ambient[2]))};
       if constexpr (kGeneric || kSpec != SpecKind::none) {
-        V3<D> s = kGeneric ? SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV)
-                           : Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+        V3<D> s;
+        if constexpr (kGeneric) {
+          s = SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+        } else if constexpr (!kUnitL) {  // accurate Blinn: W = |S − P|·V + (S − P), scaled
+          s = BlinnOfHalfMultiple<true>(d, p, Nrm, V3<D>{hn::MulAdd(Ls.length, V.x, Ls.w.x),
+                                                         hn::MulAdd(Ls.length, V.y, Ls.w.y),
+                                                         hn::MulAdd(Ls.length, V.z, Ls.w.z)});
+        } else {
+          s = Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+        }
         if (SHADEPROOF_FAULT(kSpecularDropped)) s = {zero, zero, zero};
         auto lit = hn::Gt(NoL, zero);  // spec = 0 where N·L ≤ 0
         if (SHADEPROOF_FAULT(kSpecularBehindLight)) lit = hn::Eq(NoL, NoL);  // every lane

@@ -20,6 +20,7 @@ void EvaluateMode(hooks::Formula f, std::size_t n, const float* const* in, float
   using D = hn::ScalableTag<float>;
   const D d;
   using hooks::Formula;
+  const detail::Exponent n_ = detail::prepare_exponent(p[0]);  // for the powers
   for (std::size_t i = 0; i < n; i += hn::Lanes(d)) {
     auto at = [&](int k) { return hn::LoadU(d, in[k] + i); };
     auto v3 = [&](int k) { return V3<D>{at(k), at(k + 1), at(k + 2)}; };
@@ -33,12 +34,12 @@ void EvaluateMode(hooks::Formula f, std::size_t n, const float* const* in, float
         break;
       case Formula::normalize: put3(Normalize<kA>(d, v3(0))); break;
       case Formula::lambert: put(0, Lambert(d, at(0))); break;
-      case Formula::pow_one_minus: put(0, PowOneMinus<kA>(d, at(0), p[0])); break;
-      case Formula::phong_specular: put(0, PhongSpecular<kA>(d, v3(0), v3(3), p[0])); break;
+      case Formula::pow_one_minus: put(0, PowOneMinus<kA>(d, at(0), n_)); break;
+      case Formula::phong_specular: put(0, PhongSpecular<kA>(d, v3(0), v3(3), n_)); break;
       case Formula::blinn_specular: {
         const V3<D> N = v3(0), H = v3(3);
         const VF<D> NoH = Dot<D>(N, H);
-        put(0, hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), BlinnSpecular<kA>(d, N, H, NoH, p[0])));
+        put(0, hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), BlinnSpecular<kA>(d, N, H, NoH, n_)));
         break;
       }
       case Formula::beckmann_d: put(0, BeckmannD<kA>(d, at(0), at(1), p[0])); break;

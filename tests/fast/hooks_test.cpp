@@ -124,9 +124,10 @@ TEST_P(HooksTest, AttenuationAtTheEndsOfTheRangeIsItsLimit) {
 }
 
 // (1 − δ)ⁿ against long double at seeded δ in [0, 1), uniform and log-uniform down to 2⁻²⁴:
-// integer n by squaring in double, ≤ 0.5 + n·2⁻²⁹ ulp in both modes (subnormal results in ulp
-// of their spacing); other n, accurate ≤ 3 + 2|n·log1p(−δ)| ulp (PowOneMinus). δ = 0 gives 1
-// and δ ≥ 1 gives 0 in both modes.
+// integer n by squaring, in double, ≤ 0.5 + n·2⁻²⁹ ulp (subnormal results in ulp of their
+// spacing), except the fast mode's n < 2¹⁰, in float: ≤ 0.5 + (exp((2n − 1)·2⁻²⁴) − 1)·2²⁴ ulp,
+// and exactly 0 where fl(1 − δ) is at or below the floor 2^(−120/n) (exponent.hpp); other n,
+// accurate ≤ 3 + 2|n·log1p(−δ)| ulp (PowOneMinus). δ = 0 gives 1 and δ ≥ 1 gives 0 in both modes.
 TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> uniform(0, 1), exponent(-24, 0);
@@ -142,21 +143,40 @@ TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
   for (double n : {1.0, 2.0, 40.0, 1000.0, 100000.0, 40.5}) {
     const bool integer = n != 40.5;
     const float params[4] = {static_cast<float>(n), 0, 0, 0};
+    const double floor = std::exp2(-120.0 / n);
     for (Mode mode : {Mode::accurate, Mode::fast}) {
+      const bool in_float = mode == Mode::fast && integer && n < 1024;
       if (!integer && mode == Mode::fast) continue;  // no stated bound
       hooks::evaluate(Formula::pow_one_minus, GetParam(), mode, count, in, op, params);
       EXPECT_EQ(out[0], 1.0f) << "n " << n << " mode " << int(mode);
       EXPECT_EQ(out[1], 0.0f) << "n " << n << " mode " << int(mode);
       EXPECT_EQ(out[2], 0.0f) << "n " << n << " mode " << int(mode);
       double worst = 0;  // measured/bound
+      std::size_t flushed = 0, checked = 0;
       for (std::size_t i = 3; i < count; ++i) {
+        const float x_float = 1.0f - delta[i];
+        if (in_float && double(x_float) <= floor) {
+          // Within one float of the floor either side may be taken; below it, 0 exactly.
+          if (x_float < std::nextafter(static_cast<float>(floor), 0.0f)) {
+            EXPECT_EQ(out[i], 0.0f) << "n " << n << " delta " << delta[i];
+            ++flushed;
+          }
+          continue;
+        }
         const long double x = 1.0L - static_cast<long double>(delta[i]);
         const auto want = static_cast<double>(std::pow(x, static_cast<long double>(n)));
-        const double bound = integer ? 0.5 + n * 0x1p-29
-                                     : 3 + 2 * std::abs(n * std::log1p(-double(delta[i])));
+        double bound = 3 + 2 * std::abs(n * std::log1p(-double(delta[i])));
+        if (integer)
+          bound = in_float ? 0.5 + std::expm1((2 * n - 1) * 0x1p-24) * 0x1p24
+                           : 0.5 + n * 0x1p-29;
         worst = std::max(worst, ulps(out[i], want) / bound);
+        ++checked;
       }
       EXPECT_LE(worst, 1.0) << "n " << n << " mode " << int(mode);
+      EXPECT_GT(checked, count / 8) << "n " << n << " mode " << int(mode);
+      if (in_float && n >= 40) {
+        EXPECT_GT(flushed, 0u) << "n " << n;
+      }
     }
   }
 }

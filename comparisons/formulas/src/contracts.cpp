@@ -31,25 +31,37 @@ double fixed(fast::hooks::Formula f, bool accurate) {
 
 // max(x, 0)ⁿ, x = a·b of nearly unit float vectors (PhongSpecular, BlinnSpecular), in ulp
 // (u = 2⁻²⁴ the unit roundoff; a relative error r is at most r/u ulp):
-//   3 + 2|n·ln x|            PowOneMinus given δ exactly (its comment);
+//   the power given δ exactly (PowOneMinus's comment): 3 + 2|n·ln x|, except the fast mode's
+//             integer n < 2¹⁰, squared in float: 0.5 + (exp((2n − 1)u) − 1)/u, and 0 where
+//             xⁿ < 2⁻¹²⁰ (outside the contract here: xⁿ < 2⁻¹¹⁹);
 //   + (exp(n·Δδ/(x − Δδ)) − 1)/u   the error Δδ of δ, which (1 − δ)ⁿ amplifies by ~n/x:
-//   accurate  Δδ ≤ 4uδ + |‖a‖² + ‖b‖² − 2|/2   (δ = |a − b|²/2: four roundings, and the
-//             identity δ = 1 − a·b holds only for exactly unit vectors);
+//   Phong accurate  Δδ ≤ 4uδ + |‖a‖² + ‖b‖² − 2|/2   (δ = |a − b|²/2: four roundings, and
+//             the identity δ = 1 − a·b holds only for exactly unit vectors);
+//   Blinn accurate  Δδ ≤ 10.5uδ + |‖a‖² − 1|/2 + x·|‖b‖ − 1|   (δ of b's direction, whose
+//             length cancels: the last term is the difference to a·b itself);
 //   fast      Δδ ≤ 6u‖a‖‖b‖ + u               (Dot: 3 ulp of ‖a‖‖b‖, then 1 − a·b rounded).
-double power_bound(const float* in, const float* p, bool accurate) {
+double power_bound(const float* in, const float* p, bool accurate, bool blinn) {
   if (!finite(in, 6) || !unit(in) || !unit(in + 3) || !(p[0] > 0)) return kOutside;
   const double x = dot_double(in, in + 3);
   if (x <= 0) return 0.5;  // max(x, 0)ⁿ = 0 exactly, or a denormal of the cancelled dot
   const double aa = dot_double(in, in), bb = dot_double(in + 3, in + 3);
   const double u = 0x1p-24, n = p[0];
   double d = 0;
-  for (int k = 0; k < 3; ++k) d += (double(in[k]) - in[3 + k]) * (double(in[k]) - in[3 + k]);
-  const double delta_error = accurate ? 4 * u * (d / 2) + std::abs(aa + bb - 2) / 2
-                                      : 6 * u * std::sqrt(aa * bb) + u;
+  for (int k = 0; k < 3; ++k) d += (double(in[k]) - double(in[3 + k])) * (double(in[k]) - double(in[3 + k]));
+  double delta_error = 6 * u * std::sqrt(aa * bb) + u;
+  if (accurate && blinn)
+    delta_error = 10.5 * u * (d / 2) + std::abs(aa - 1) / 2 + x * std::abs(std::sqrt(bb) - 1);
+  else if (accurate)
+    delta_error = 4 * u * (d / 2) + std::abs(aa + bb - 2) / 2;
   // (1 − (δ + Δδ))ⁿ/(1 − δ)ⁿ − 1 ≤ exp(n·Δδ/(x − Δδ)) − 1: exact, not its linearisation
   // (n·Δδ/x reaches 10⁻² at n = 10⁵ near the highlight).
   if (delta_error >= x) return kOutside;
-  return 3 + 2 * std::abs(n * std::log(x)) + std::expm1(n * delta_error / (x - delta_error)) / u;
+  double power = 3 + 2 * std::abs(n * std::log(x));
+  if (!accurate && n < 1024 && n == std::floor(n)) {  // squared in float (kFloatSquaringLimit)
+    if (n * std::log2(x) < -119) return kOutside;          // given as 0
+    power = 0.5 + std::expm1((2 * n - 1) * u) / u;
+  }
+  return power + std::expm1(n * delta_error / (x - delta_error)) / u;
 }
 #endif
 
@@ -149,8 +161,11 @@ Contract contract_for(const std::string& name) {
       return fixed(F::normalize, accurate) + 3 * std::max(1.0, weight / len);
     };
   } else if (name == "phong_specular" || name == "blinn_specular") {
-    c.kappa = "3 + 2|n ln x| + n·Δδ/(x·u), x = a·b, Δδ the error of δ = 1 − x (contracts.cpp)";
-    c.bound = power_bound;
+    c.kappa = "pow (3 + 2|n ln x|; fast, integer n < 1024: 2n) + n·Δδ/(x·u), x = a·b, Δδ the error of δ = 1 − x (contracts.cpp)";
+    const bool blinn = name == "blinn_specular";
+    c.bound = [blinn](const float* in, const float* p, bool accurate) {
+      return power_bound(in, p, accurate, blinn);
+    };
   } else if (name.rfind("attenuation_", 0) == 0) {
     // d > 0, k ≥ 0 not all 0; and (fast reciprocal) 0 < k0 + k1·d + k2·d² < 2¹²⁶, so that
     // neither the polynomial overflows nor its reciprocal leaves the normal floats.
