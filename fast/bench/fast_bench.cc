@@ -1,15 +1,19 @@
 // Benchmarks of the fast path: whole frames (the two 1920×1080 performance scenes and the
 // standard 256×256 scenes), the shading kernel per model and light count on every target
-// against the FMA peak measured in the same run, and the set-up stages.
+// against the FMA peak measured in the same run, the set-up stages, binning, and each tile
+// pass alone (rasterization, shading, the store).
 //   fast_bench --benchmark_out=fast.json --benchmark_out_format=json
 #include "backend.hpp"
 #include "frame.hpp"
 #include "scenes.hpp"
+#include "tile.hpp"
 
 #include "shadeproof/fast/fast_renderer.hpp"
 #include "shadeproof/model/scene_io.hpp"
 
 #include <benchmark/benchmark.h>
+
+#include <tbb/task_arena.h>
 
 #include <chrono>
 #include <ctime>
@@ -147,6 +151,59 @@ void BM_Setup(benchmark::State& state, const model::Scene& scene) {
       benchmark::Counter::kIsRate);
 }
 
+// Binning alone: the frame and its triangles set up once, then bin_triangles repeated.
+void BM_Binning(benchmark::State& state, const model::Scene& scene) {
+  detail::Frame f;
+  detail::prepare_frame(scene, Mode::accurate, f);
+  for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
+  detail::setup_triangles(f);
+  detail::bin_triangles(f);  // warm-up: first touch of the bins
+  for (auto _ : state) {
+    detail::bin_triangles(f);
+    benchmark::DoNotOptimize(f.bin_items.data());
+  }
+  state.counters["triangles/s"] = benchmark::Counter(
+      static_cast<double>(f.triangles.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
+const char* tile_pass_name(detail::TilePass pass) {
+  switch (pass) {
+    case detail::TilePass::visibility: return "visibility";
+    case detail::TilePass::visibility_and_shading: return "visibility+shading";
+    case detail::TilePass::store: return "store";
+  }
+  return "?";
+}
+
+// One pass of every tile alone (the dispatched target, all threads, fast mode): the
+// rasterization (visibility: spans, depth, depth test), the rasterization with the shading
+// pass (interpolation, the queue and the kernel), or the store of the tiles into the image.
+// The frame is set up and binned once, outside the loop.
+void BM_TilePass(benchmark::State& state, const model::Scene& scene, detail::TilePass pass) {
+  const Backend& b = detail::dispatched_backend();
+  detail::Workspace w;
+  tbb::task_arena arena(static_cast<int>(state.range(0)));
+  model::Image image;
+  arena.execute([&] {
+    detail::prepare_frame(scene, Mode::fast, w.frame);
+    b.light_vertices(w.frame);
+    detail::setup_triangles(w.frame);
+    detail::bin_triangles(w.frame);
+    image.resize(w.frame.width, w.frame.height);
+    b.tile_pass(w, image, detail::TilePass::visibility_and_shading);  // warm-up
+    b.tile_pass(w, image, pass);
+  });
+  for (auto _ : state) {
+    arena.execute([&] { b.tile_pass(w, image, pass); });
+    benchmark::DoNotOptimize(image.r.data());
+  }
+  state.counters["pixels/s"] = benchmark::Counter(
+      static_cast<double>(image.pixel_count()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+  state.SetLabel(b.name);
+}
+
 void register_all() {
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   benchmark::AddCustomContext("fast_target", detail::dispatched_backend().name);
@@ -174,6 +231,15 @@ void register_all() {
   }
   benchmark::RegisterBenchmark("BM_Setup/sphere", BM_Setup, one)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_Setup/tiny_triangles", BM_Setup, tiny)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Binning/sphere", BM_Binning, one)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Binning/tiny_triangles", BM_Binning, tiny)->Unit(benchmark::kMillisecond);
+  for (detail::TilePass pass : {detail::TilePass::visibility,
+                                detail::TilePass::visibility_and_shading, detail::TilePass::store})
+    for (const auto& [name, scene] : {std::pair{"sphere_1_light", &one}, {"tiny_triangles", &tiny}})
+      benchmark::RegisterBenchmark(
+          ("BM_TilePass/" + std::string(name) + "/" + tile_pass_name(pass)).c_str(), BM_TilePass,
+          *scene, pass)
+          ->Arg(threads)->UseRealTime()->Unit(benchmark::kMillisecond);
   using detail::SpecKind;
   for (Target t : supported_targets()) {
     const std::string tn = target_name(t);

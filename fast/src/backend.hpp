@@ -19,6 +19,8 @@ struct Backend {
   // Rasterize, shade and store every tile of the workspace's frame, in parallel (in the
   // caller's task arena), with the workspace's per-thread scratch.
   void (*render_tiles)(Workspace& workspace, model::Image& image, TileCounts* counts);
+  // One pass of every tile alone, in parallel as render_tiles, for benchmarks.
+  void (*tile_pass)(Workspace& workspace, model::Image& image, TilePass pass);
   // The shading kernel of `key` over n points (n a multiple of `lanes`), for benchmarks;
   // in: 9 channels as ShadePoints (shade-inl.h), the offsets may be null.
   void (*shade_points)(const KernelKey& key, const DrawParams& params, std::size_t n,

@@ -136,11 +136,16 @@ HWY_INLINE VF<D> BarycentricLerp(VF<D> b0, VF<D> b1, VF<D> b2, VF<D> a0, VF<D> a
 // rounded in both modes (it is also the depth w, whose bits coverage must not depend on)
 // and shared by the three weights. Given qᵢ and q_sum: ≤ 1.5 ulp of qᵢ/q_sum per weight
 // (0.5 for the product, < 1 for the reciprocal's rounding). qᵢ ≥ 0, q_sum > 0 finite, with
-// 1/q_sum and the products normal; q_sum = 0 gives ∞·qᵢ (NaN at qᵢ = 0).
+// 1/q_sum and the products normal; q_sum = 0 gives ∞·qᵢ (NaN at qᵢ = 0). The rasterizer
+// takes w = 1/q_sum from its depth buffer, where the visibility pass put it
+// (PerspectiveWeightsFromDepth): the same bits.
+template <class V>
+HWY_INLINE void PerspectiveWeightsFromDepth(V q0, V q1, V q2, V w, V* b) {
+  b[0] = hn::Mul(q0, w), b[1] = hn::Mul(q1, w), b[2] = hn::Mul(q2, w);
+}
 template <class D>
 HWY_INLINE void PerspectiveWeights(D d, VF<D> q0, VF<D> q1, VF<D> q2, VF<D> q_sum, VF<D>* b) {
-  const VF<D> w = hn::Div(hn::Set(d, 1.0f), q_sum);
-  b[0] = hn::Mul(q0, w), b[1] = hn::Mul(q1, w), b[2] = hn::Mul(q2, w);
+  PerspectiveWeightsFromDepth(q0, q1, q2, hn::Div(hn::Set(d, 1.0f), q_sum), b);
 }
 
 // a × b. Accurate: each component by DifferenceOfProducts (max 1.5 ulp); fast: one FMA

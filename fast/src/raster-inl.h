@@ -1,7 +1,7 @@
 // Rasterization of one tile in two passes over its bin (triangles in ascending id):
-//   1. visibility: exact integer row spans (span.hpp), then per vector of pixels the depth
-//      w = 1/Σ(b_i/w_i), the near/far test and the depth test (strictly nearer wins, so on
-//      equal depth the earlier, lower id stays);
+//   1. visibility: exact integer row spans (span.hpp), kept for pass 2, then per vector of
+//      pixels the depth w = 1/Σ(b_i/w_i), the near/far test and the depth test (strictly
+//      nearer wins, so on equal depth the earlier, lower id stays);
 //   2. shading: only the pixels a triangle won; flat and Gouraud colours are interpolated
 //      here, Phong points are queued in SoA and shaded by whole vectors.
 #if defined(SHADEPROOF_FAST_RASTER_INL_H_) == defined(HWY_TARGET_TOGGLE)
@@ -50,17 +50,26 @@ struct TileRect {
   }
 };
 
-// Calls body(y, x, span_start, in_span_mask) for every vector of pixels of `tri` in the tile.
+// Calls body(y, x, lo, in_span_mask) for every vector of pixels of the row span [lo, hi].
 template <class D, class Body>
-HWY_INLINE void ForEachSpanVector(D d, const Triangle& tri, const TileRect& r, Body&& body) {
+HWY_INLINE void ForEachVectorOfSpan(D d, const detail::SpanRow& row, Body&& body) {
   const int N = static_cast<int>(hn::Lanes(d));
+  for (int x = row.lo; x <= row.hi; x += N)
+    body(row.y, x, row.lo, hn::FirstN(d, static_cast<std::size_t>(row.hi - x + 1)));
+}
+
+// Finds the row spans of `tri` in the tile (exact integers, span.hpp), appends them to the
+// scratch's span list and calls body(span) for each.
+template <class Body>
+HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScratch& s,
+                               Body&& body) {
   const int ya = std::max(tri.y0, r.y0), yb = std::min(tri.y1, r.y1);
   const int xa = std::max(tri.x0, r.x0), xb = std::min(tri.x1, r.x1);
   for (int y = ya; y <= yb; ++y) {
     int lo, hi;
     if (!detail::row_span(tri, y, xa, xb, lo, hi)) continue;
-    for (int x = lo; x <= hi; x += N)
-      body(y, x, lo, hn::FirstN(d, static_cast<std::size_t>(hi - x + 1)));
+    s.spans.push_back({y, lo, hi});
+    body(s.spans.back());
   }
 }
 
@@ -73,20 +82,26 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
   const auto iota = hn::Iota(d, 0.0f);
   const auto one = hn::Set(d, 1.0f);
   const auto near_plane = hn::Set(d, f.near_plane), far_plane = hn::Set(d, f.far_plane);
+  s.spans.clear();
+  s.span_start.clear();
   for (const std::uint32_t index : bin) {
     const Triangle& tri = f.triangles[index];
     const auto id = hn::Set(du, tri.id + 1);
     const Plane q_sum = detail::depth_plane(tri);
-    ForEachSpanVector(d, tri, r, [&](int y, int x, int lo, auto in_span) {
-      // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
-      const auto w = hn::Div(one, PlaneAt(d, q_sum, x, y, lo, iota));
-      float* z = s.depth + r.local(x, y);
-      const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
-                             hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
-      hn::BlendedStore(w, m, d, z);
-      hn::BlendedStore(id, hn::RebindMask(du, m), du, s.id + r.local(x, y));
+    s.span_start.push_back(static_cast<std::uint32_t>(s.spans.size()));
+    ForEachRowSpan(tri, r, s, [&](const detail::SpanRow& row) {
+      ForEachVectorOfSpan(d, row, [&](int y, int x, int lo, auto in_span) {
+        // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
+        const auto w = hn::Div(one, PlaneAt(d, q_sum, x, y, lo, iota));
+        float* z = s.depth + r.local(x, y);
+        const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
+                               hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
+        hn::BlendedStore(w, m, d, z);
+        hn::BlendedStore(id, hn::RebindMask(du, m), du, s.id + r.local(x, y));
+      });
     });
   }
+  s.span_start.push_back(static_cast<std::uint32_t>(s.spans.size()));
 }
 
 inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
@@ -128,8 +143,12 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
   const auto iota = hn::Iota(d, 0.0f);
   const auto iota_i = hn::Iota(di, 0);
   std::uint32_t queued_draw = 0;
+  std::size_t entry = 0;  // the bin entry: its spans are the visibility pass's
   for (const std::uint32_t index : bin) {
     const Triangle& tri = f.triangles[index];
+    const std::uint32_t first_span = s.span_start[entry], last_span = s.span_start[entry + 1];
+    ++entry;
+    if (first_span == last_span) continue;  // no pixel of the tile
     const detail::Draw& draw = f.draws[tri.draw];
     if (s.queued > 0 && tri.draw != queued_draw) FlushQueue(f.draws[queued_draw], s);
     queued_draw = tri.draw;
@@ -140,12 +159,12 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
     const bool one_normal = draw.shading == model::Shading::phong &&
                             std::equal(a + 9, a + 12, a + 12) && std::equal(a + 9, a + 12, a + 15);
     const auto id = hn::Set(du, tri.id + 1);
-    const Plane q_sum = detail::depth_plane(tri);
     const bool affine = draw.screen_interpolation || SHADEPROOF_FAULT(kAffineInterpolation);
     Plane screen[3];
     if (affine)
       for (int i = 0; i < 3; ++i) screen[i] = detail::screen_barycentric(tri, i);
-    ForEachSpanVector(d, tri, r, [&](int y, int x, int lo, auto in_span) {
+    for (std::uint32_t span = first_span; span < last_span; ++span)
+    ForEachVectorOfSpan(d, s.spans[span], [&](int y, int x, int lo, auto in_span) {
       const std::size_t pixel = r.local(x, y);
       const auto m = hn::And(in_span,
                              hn::RebindMask(d, hn::Eq(hn::LoadU(du, s.id + pixel), id)));
@@ -155,10 +174,12 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
       if (affine) {
         for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, screen[i], x, y, lo, iota);
       } else {
-        PerspectiveWeights(d, PlaneAt(d, tri.q[0], x, y, lo, iota),
-                           PlaneAt(d, tri.q[1], x, y, lo, iota),
-                           PlaneAt(d, tri.q[2], x, y, lo, iota),
-                           PlaneAt(d, q_sum, x, y, lo, iota), b);
+        // w = 1/q_sum as the visibility pass formed it (the same PlaneAt and division, so
+        // the same bits) is the depth the pixels this triangle won hold.
+        PerspectiveWeightsFromDepth(PlaneAt(d, tri.q[0], x, y, lo, iota),
+                                    PlaneAt(d, tri.q[1], x, y, lo, iota),
+                                    PlaneAt(d, tri.q[2], x, y, lo, iota),
+                                    hn::LoadU(d, s.depth + pixel), b);
       }
       auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
         return BarycentricLerp<D>(b[0], b[1], b[2], hn::Set(d, v[0]), hn::Set(d, v[stride]),
@@ -213,6 +234,11 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
 // (so an image can be reused from frame to frame, render_into). The image is planar like the
 // tile's buffers, so each row goes out as whole vectors per channel; the depth buffer is
 // already +inf wherever no triangle won (VisibilityPass writes depth and id together).
+// Where a row of the image starts on a whole vector (its channels are cache-line aligned,
+// model::Channel, so every row when the width is a multiple of the lanes), its whole vectors
+// are streamed (non-temporal stores: the 24 bytes a pixel of the frame are not read back, so
+// they need not be fetched into the cache first); the caller fences (FlushStream) before the
+// image is read.
 inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScratch& s,
                       model::Image& image, detail::TileCounts& counts) {
   using D = hn::ScalableTag<float>;
@@ -227,6 +253,7 @@ inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScrat
   std::size_t covered = 0, nonfinite = 0;
   for (int y = r.y0; y <= r.y1; ++y) {
     const std::size_t row = r.local(r.x0, y), out_row = image.index(r.x0, y);
+    const bool streamed = out_row % static_cast<std::size_t>(N) == 0;  // whole vectors aligned
     for (int x = 0; x < width; x += N) {
       const std::size_t i = row + static_cast<std::size_t>(x);
       const std::size_t o = out_row + static_cast<std::size_t>(x);
@@ -239,10 +266,14 @@ inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScrat
       const auto finite =
           hn::And(hn::IsFinite(rgb[0]), hn::And(hn::IsFinite(rgb[1]), hn::IsFinite(rgb[2])));
       if (x + N <= width) {
-        for (int c = 0; c < 3; ++c) hn::StoreU(rgb[c], d, out_rgb[c] + o);
-        hn::StoreU(coverage, d, image.coverage.data() + o);
-        hn::StoreU(id, du, image.id.data() + o);
-        hn::StoreU(depth, d, image.depth.data() + o);
+        auto put = [streamed](auto v, auto tag, auto* to) {
+          if (streamed) hn::Stream(v, tag, to);
+          else hn::StoreU(v, tag, to);
+        };
+        for (int c = 0; c < 3; ++c) put(rgb[c], d, out_rgb[c] + o);
+        put(coverage, d, image.coverage.data() + o);
+        put(id, du, image.id.data() + o);
+        put(depth, d, image.depth.data() + o);
         covered += hn::CountTrue(d, hit);
         nonfinite += hn::CountTrue(d, hn::AndNot(finite, hit));
       } else {  // the row's last, partial vector
@@ -260,16 +291,36 @@ inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScrat
   counts.nonfinite += nonfinite;
 }
 
+inline TileRect TileRectOf(const detail::Frame& f, int tile) {
+  const int tx = tile % f.tiles_x, ty = tile / f.tiles_x;
+  return {tx * kTileSize, ty * kTileSize, std::min(f.width, (tx + 1) * kTileSize) - 1,
+          std::min(f.height, (ty + 1) * kTileSize) - 1};
+}
+
 inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::Image& image,
                        detail::TileCounts& counts) {
-  const int tx = tile % f.tiles_x, ty = tile / f.tiles_x;
-  const TileRect r = {tx * kTileSize, ty * kTileSize,
-                      std::min(f.width, (tx + 1) * kTileSize) - 1,
-                      std::min(f.height, (ty + 1) * kTileSize) - 1};
+  const TileRect r = TileRectOf(f, tile);
   const detail::Frame::Bin bin = f.bin(tile);
   VisibilityPass(f, bin, r, s);
   ShadingPass(f, bin, r, s);
   StoreTile(f, r, s, image, counts);
+}
+
+// One tile pass alone (benchmarks): the visibility pass; the visibility and shading passes
+// (the second needs the first's buffers); or the store, of whatever the scratch holds.
+inline void RenderTilePass(const detail::Frame& f, int tile, TileScratch& s, model::Image& image,
+                           detail::TilePass pass) {
+  const TileRect r = TileRectOf(f, tile);
+  const detail::Frame::Bin bin = f.bin(tile);
+  detail::TileCounts counts;
+  switch (pass) {
+    case detail::TilePass::visibility: VisibilityPass(f, bin, r, s); break;
+    case detail::TilePass::visibility_and_shading:
+      VisibilityPass(f, bin, r, s);
+      ShadingPass(f, bin, r, s);
+      break;
+    case detail::TilePass::store: StoreTile(f, r, s, image, counts); break;
+  }
 }
 
 }  // namespace shadeproof::fast::HWY_NAMESPACE

@@ -5,6 +5,7 @@
 #define HWY_TARGET_INCLUDE "render.cc"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
+#include "hwy/cache_control.h"
 #include "hwy/highway.h"
 #include "backend.hpp"
 #include "raster-inl.h"
@@ -68,11 +69,22 @@ void RenderTiles(detail::Workspace& w, model::Image& image, detail::TileCounts* 
     detail::TileScratch& s = *w.scratch.local();
     detail::TileCounts here;
     for (int t = r.begin(); t != r.end(); ++t) RenderTile(f, t, s, image, here);
+    hwy::FlushStream();  // the tiles' streamed stores, before the image is read
     covered.fetch_add(here.covered, std::memory_order_relaxed);
     nonfinite.fetch_add(here.nonfinite, std::memory_order_relaxed);
   });
   counts->covered += covered.load();
   counts->nonfinite += nonfinite.load();
+}
+
+void TilePassAlone(detail::Workspace& w, model::Image& image, detail::TilePass pass) {
+  const detail::Frame& f = w.frame;
+  tbb::parallel_for(tbb::blocked_range<int>(0, f.tiles_x * f.tiles_y, 1),
+                    [&](const tbb::blocked_range<int>& r) {
+    detail::TileScratch& s = *w.scratch.local();
+    for (int t = r.begin(); t != r.end(); ++t) RenderTilePass(f, t, s, image, pass);
+    hwy::FlushStream();
+  });
 }
 
 void ShadePointsWith(const detail::KernelKey& key, const detail::DrawParams& params,
@@ -96,7 +108,7 @@ double FmaPeakLoop(std::size_t iterations) {
 
 const detail::Backend* GetBackend() {
   static const detail::Backend backend = {
-      hwy::TargetName(HWY_TARGET), &LightVertices, &RenderTiles, &ShadePointsWith,
+      hwy::TargetName(HWY_TARGET), &LightVertices, &RenderTiles, &TilePassAlone, &ShadePointsWith,
       hn::Lanes(hn::ScalableTag<float>()), &FmaPeakLoop};
   return &backend;
 }

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace shadeproof::fast::detail {
 
@@ -24,6 +25,11 @@ struct QueuedRun {
   std::int32_t pixel;
 };
 
+// One pixel row of a triangle in the tile: the pixels [lo, hi] of row y (row_span).
+struct SpanRow {
+  std::int32_t y, lo, hi;
+};
+
 struct alignas(64) TileScratch {
   float depth[kTilePixels + kPad];
   std::uint32_t id[kTilePixels + kPad];  // primitive id + 1, 0 = none
@@ -34,6 +40,10 @@ struct alignas(64) TileScratch {
   std::size_t queued = 0;
   QueuedRun run[kQueueSize];  // at least one point each
   std::size_t runs = 0;
+  // The visibility pass's row spans, for the shading pass: bin entry j's rows are
+  // spans[span_start[j] .. span_start[j + 1]). Cleared per tile, never shrunk.
+  std::vector<SpanRow> spans;
+  std::vector<std::uint32_t> span_start;
 
   TileScratch() {
     for (auto& row : queue_in)
@@ -43,6 +53,9 @@ struct alignas(64) TileScratch {
     for (auto& v : queue_pixel) v = 0;
   }
 };
+
+// A tile pass run alone (Backend::tile_pass, for benchmarks).
+enum class TilePass { visibility, visibility_and_shading, store };
 
 struct TileCounts {
   std::uint64_t covered = 0;

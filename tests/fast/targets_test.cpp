@@ -33,8 +33,12 @@ std::int64_t colour_distance(float a, float b) {
 // Many small lit triangles: three materials (Blinn, Phong, Cook–Torrance GGX exact), two
 // attenuated point lights and a directional one, a local viewer, two-sided lighting and a
 // sky reflection; Phong, Gouraud and flat objects, perspective and screen interpolation.
+// 100 pixels wide: a row starts on a whole vector of 16 lanes only every fourth row and of 8
+// every second, so the wider targets store some rows streamed and the others unaligned,
+// while the 4-lane and scalar targets stream every row (StoreTile): both kinds of row are
+// held to the same pixels.
 model::Scene feature_scene() {
-  model::Scene s = square_view_scene(96);
+  model::Scene s = square_view_scene(100);
   s.camera.eye = {0.3, 0.2, 2.5};
   s.two_sided = true;
   s.viewer = model::Viewer::local;

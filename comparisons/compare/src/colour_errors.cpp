@@ -53,8 +53,8 @@ ColourErrors compare_colour(const model::Image& a, const model::Image& b,
                             const std::vector<PixelClass>& mask, const Thresholds& thresholds) {
   ColourErrors result;
   std::array<ChannelSums, 3> sums;
-  const std::array<const std::vector<float>*, 3> plane_a = {&a.r, &a.g, &a.b};
-  const std::array<const std::vector<float>*, 3> plane_b = {&b.r, &b.g, &b.b};
+  const std::array<const model::Channel<float>*, 3> plane_a = {&a.r, &a.g, &a.b};
+  const std::array<const model::Channel<float>*, 3> plane_b = {&b.r, &b.g, &b.b};
   const double inf = std::numeric_limits<double>::infinity();
 
   for (int y = 0; y < a.height; ++y) {

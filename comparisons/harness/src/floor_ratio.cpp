@@ -32,9 +32,9 @@ double channel_ratio(float a, float t, float floor, double k, double u) {
 FloorRatio floor_ratio(const model::Image& truth, const model::Image& a,
                        const model::Image& floor, double k, double u, double max_ratio) {
   FloorRatio out;
-  const std::array<const std::vector<float>*, 3> plane_t = {&truth.r, &truth.g, &truth.b};
-  const std::array<const std::vector<float>*, 3> plane_a = {&a.r, &a.g, &a.b};
-  const std::array<const std::vector<float>*, 3> plane_f = {&floor.r, &floor.g, &floor.b};
+  const std::array<const model::Channel<float>*, 3> plane_t = {&truth.r, &truth.g, &truth.b};
+  const std::array<const model::Channel<float>*, 3> plane_a = {&a.r, &a.g, &a.b};
+  const std::array<const model::Channel<float>*, 3> plane_f = {&floor.r, &floor.g, &floor.b};
   for (int y = 0; y < truth.height; ++y) {
     for (int x = 0; x < truth.width; ++x) {
       const std::size_t i = truth.index(x, y);

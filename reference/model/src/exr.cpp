@@ -48,7 +48,7 @@ bool is_reserved_attribute(std::string_view name) {
 
 // A slice over a planar vector of one channel, for a data window starting at (0, 0).
 template <typename T>
-Imf::Slice planar_slice(Imf::PixelType type, const std::vector<T>& plane, int width,
+Imf::Slice planar_slice(Imf::PixelType type, const Channel<T>& plane, int width,
                         double fill = 0.0) {
   // OpenEXR takes a non-const base for both reading and writing; writing only reads it.
   char* base = reinterpret_cast<char*>(const_cast<T*>(plane.data()));

@@ -1,6 +1,8 @@
 // The image every backend produces: planar float32 RGB plus coverage, primitive id and depth.
 #pragma once
 
+#include <boost/align/aligned_allocator.hpp>
+
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -9,14 +11,19 @@
 
 namespace shadeproof::model {
 
+// A channel's storage: aligned to a cache line (64 bytes), so that a renderer may write whole
+// lines with streaming stores wherever a row starts on one.
+template <class T>
+using Channel = std::vector<T, boost::alignment::aligned_allocator<T, 64>>;
+
 // Pixel (x, y) is at index y·width + x, y = 0 the top row.
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<float> r, g, b;        // linear RGB, unclamped
-  std::vector<float> coverage;       // 1 where a primitive covers the pixel centre, else 0
-  std::vector<std::uint32_t> id;     // primitive id + 1 (scene.hpp), 0 = background
-  std::vector<float> depth;          // view-space depth along the view direction; +inf = none
+  Channel<float> r, g, b;          // linear RGB, unclamped
+  Channel<float> coverage;         // 1 where a primitive covers the pixel centre, else 0
+  Channel<std::uint32_t> id;       // primitive id + 1 (scene.hpp), 0 = background
+  Channel<float> depth;            // view-space depth along the view direction; +inf = none
   std::map<std::string, std::string> metadata;  // written as EXR string attributes
 
   Image() = default;
