@@ -11,6 +11,7 @@
 #define SHADEPROOF_FAST_RASTER_INL_H_
 #endif
 
+#include "hwy/cache_control.h"
 #include "shade-inl.h"
 #include "span.hpp"
 #include "tile.hpp"
@@ -73,6 +74,19 @@ HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScrat
   }
 }
 
+// Asks for the set-up record (two cache lines) of the bin's triangle `ahead` entries on,
+// and, for the shading pass, its attributes: a bin of a large mesh lists triangles from
+// all over the record array, each read once per pass.
+inline constexpr std::size_t kPrefetchAhead = 8;
+inline void PrefetchEntry(const detail::Frame& f, const detail::Frame::Bin& bin, std::size_t j,
+                          bool attributes) {
+  if (j + kPrefetchAhead >= bin.size()) return;
+  const Triangle& t = f.triangles[bin.first[j + kPrefetchAhead]];
+  hwy::Prefetch(&t);
+  hwy::Prefetch(reinterpret_cast<const char*>(&t) + 64);
+  if (attributes) hwy::Prefetch(f.attributes.data() + t.attr);
+}
+
 inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin,
                            const TileRect& r, TileScratch& s) {
   const hn::ScalableTag<float> d;
@@ -84,7 +98,9 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
   const auto near_plane = hn::Set(d, f.near_plane), far_plane = hn::Set(d, f.far_plane);
   s.spans.clear();
   s.span_start.clear();
+  std::size_t entry = 0;
   for (const std::uint32_t index : bin) {
+    PrefetchEntry(f, bin, entry++, false);
     const Triangle& tri = f.triangles[index];
     const auto id = hn::Set(du, tri.id + 1);
     const Plane q_sum = detail::depth_plane(tri);
@@ -145,6 +161,7 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
   std::uint32_t queued_draw = 0;
   std::size_t entry = 0;  // the bin entry: its spans are the visibility pass's
   for (const std::uint32_t index : bin) {
+    PrefetchEntry(f, bin, entry, true);
     const Triangle& tri = f.triangles[index];
     const std::uint32_t first_span = s.span_start[entry], last_span = s.span_start[entry + 1];
     ++entry;
