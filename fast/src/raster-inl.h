@@ -59,19 +59,28 @@ HWY_INLINE void ForEachVectorOfSpan(D d, const detail::SpanRow& row, Body&& body
     body(row.y, x, row.lo, hn::FirstN(d, static_cast<std::size_t>(row.hi - x + 1)));
 }
 
-// Finds the row spans of `tri` in the tile (exact integers, span.hpp), appends them to the
-// scratch's span list and calls body(span) for each.
+// Finds the row spans of `tri` in the tile (exact integers, span.hpp: RowSpans from
+// kWalkedRows rows on, whose set-up costs what row_span's divisions on two rows do), appends
+// them to the scratch's span list and calls body(span) for each.
+inline constexpr int kWalkedRows = 4;
 template <class Body>
 HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScratch& s,
                                Body&& body) {
   const int ya = std::max(tri.y0, r.y0), yb = std::min(tri.y1, r.y1);
   const int xa = std::max(tri.x0, r.x0), xb = std::min(tri.x1, r.x1);
-  for (int y = ya; y <= yb; ++y) {
-    int lo, hi;
-    if (!detail::row_span(tri, y, xa, xb, lo, hi)) continue;
+  auto emit = [&](int y, int lo, int hi) {
     s.spans.push_back({y, lo, hi});
     body(s.spans.back());
+  };
+  int lo, hi;
+  if (yb - ya >= kWalkedRows) {  // many rows: the bounds carried from row to row
+    detail::RowSpans rows(tri, ya, xa, xb);
+    for (int y = ya; y <= yb; ++y)
+      if (rows.next(lo, hi)) emit(y, lo, hi);
+    return;
   }
+  for (int y = ya; y <= yb; ++y)
+    if (detail::row_span(tri, y, xa, xb, lo, hi)) emit(y, lo, hi);
 }
 
 // Asks for the set-up record (two cache lines) of the bin's triangle `ahead` entries on,

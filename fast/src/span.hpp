@@ -56,16 +56,25 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 // E is monotone along the row, so on a short range (tiny triangles, tile edges) stepping x
 // to the bound gives the same pixels without the 64-bit divisions.
 inline constexpr std::int64_t kScanWidth = 8;
+
+// Edge e on the row of pixel-centre ordinate py: dX, dY, the threshold t and K as above.
+struct RowEdge {
+  std::int64_t dX, dY, t, K;
+};
+inline RowEdge row_edge(const Triangle& tri, int e, std::int64_t py) {
+  const int i = e, j = e == 2 ? 0 : e + 1;
+  const std::int64_t dX = std::int64_t{tri.X[j]} - tri.X[i];
+  const std::int64_t dY = std::int64_t{tri.Y[j]} - tri.Y[i];
+  std::int64_t t = (tri.top_left >> e) & 1 ? 0 : -1;
+  if (SHADEPROOF_FAULT(kFillRuleRightEdge) && dY < 0) t = 0;  // right edge's −1 bias lost
+  return {dX, dY, t, dX * (py - tri.Y[i]) - dY * (128 - std::int64_t{tri.X[i]})};
+}
+
 inline bool row_span(const Triangle& tri, int y, int x_min, int x_max, int& lo, int& hi) {
   std::int64_t l = x_min, h = x_max;
   const std::int64_t py = 256 * static_cast<std::int64_t>(y) + 128;
   for (int e = 0; e < 3; ++e) {
-    const int i = e, j = e == 2 ? 0 : e + 1;
-    const std::int64_t dX = std::int64_t{tri.X[j]} - tri.X[i];
-    const std::int64_t dY = std::int64_t{tri.Y[j]} - tri.Y[i];
-    std::int64_t t = (tri.top_left >> e) & 1 ? 0 : -1;
-    if (SHADEPROOF_FAULT(kFillRuleRightEdge) && dY < 0) t = 0;  // right edge's −1 bias lost
-    const std::int64_t K = dX * (py - tri.Y[i]) - dY * (128 - std::int64_t{tri.X[i]});
+    const auto [dX, dY, t, K] = row_edge(tri, e, py);
     if (dY == 0) {
       if (K > t) return false;
     } else if (h - l < kScanWidth) {  // a few pixels: step to the bound, E(x) = K − 256·dY·x
@@ -85,5 +94,66 @@ inline bool row_span(const Triangle& tri, int y, int x_min, int x_max, int& lo, 
   hi = static_cast<int>(h);
   return true;
 }
+
+// row_span for the consecutive rows of a triangle in a range [x_min, x_max]: the same spans,
+// each edge's bound carried from row to row exactly instead of divided anew. The bound of edge
+// e on row y is ⌊N/D⌋ (an upper bound for dY < 0) or −⌊N/D⌋ (a lower one for dY > 0),
+// N = t − K, D = 256|dY|, and from one row to the next N changes by −256·dX: kept as quotient
+// q and remainder r in [0, D), the step −256·dX = D·q_step + r_step split once. dY = 0 edges
+// keep K itself (all or nothing). Two 64-bit divisions per edge once, then none per row: for
+// a triangle with more than a few rows in the tile.
+class RowSpans {
+ public:
+  RowSpans(const Triangle& tri, int y_first, int x_min, int x_max)
+      : x_min_(x_min), x_max_(x_max) {
+    const std::int64_t py = 256 * static_cast<std::int64_t>(y_first) + 128;
+    for (int e = 0; e < 3; ++e) {
+      const auto [dX, dY, t, K] = row_edge(tri, e, py);
+      Edge& edge = edges_[e];
+      edge.sign = dY > 0 ? 1 : dY < 0 ? -1 : 0;
+      if (edge.sign == 0) {
+        edge.q = K - t;  // empty row where K > t
+        edge.q_step = 256 * dX;
+        continue;
+      }
+      edge.D = 256 * (dY > 0 ? dY : -dY);
+      edge.q = floor_div(t - K, edge.D);
+      edge.r = (t - K) - edge.q * edge.D;
+      edge.q_step = floor_div(-256 * dX, edge.D);
+      edge.r_step = -256 * dX - edge.q_step * edge.D;
+    }
+  }
+
+  // The span of the current row (false when empty), then on to the next row.
+  bool next(int& lo, int& hi) {
+    std::int64_t l = x_min_, h = x_max_;
+    bool empty = false;
+    for (Edge& e : edges_) {
+      if (e.sign == 0) {
+        empty = empty || e.q > 0;
+        e.q += e.q_step;
+        continue;
+      }
+      if (e.sign > 0) l = std::max(l, -e.q);
+      else h = std::min(h, e.q);
+      e.r += e.r_step;
+      const bool carry = e.r >= e.D;
+      e.q += e.q_step + (carry ? 1 : 0);
+      e.r -= carry ? e.D : 0;
+    }
+    if (empty || l > h) return false;
+    lo = static_cast<int>(l);
+    hi = static_cast<int>(h);
+    return true;
+  }
+
+ private:
+  struct Edge {
+    int sign = 0;  // of dY
+    std::int64_t q = 0, r = 0, D = 1, q_step = 0, r_step = 0;
+  };
+  Edge edges_[3];
+  std::int64_t x_min_, x_max_;
+};
 
 }  // namespace shadeproof::fast::detail
