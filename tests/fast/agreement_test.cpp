@@ -30,9 +30,11 @@ std::vector<std::string> standard_scenes() {
   return out;
 }
 
-// agreement_bounds.txt: scene, accurate bound, fast bound.
+// agreement_bounds.txt: scene, accurate bound, fast bound on the targets whose reciprocal
+// (square root) estimates have 14 bits or that divide (AVX3, scalar), fast bound on those
+// whose estimates have 12 (AVX2, SSE4, SSSE3).
 struct Bounds {
-  double accurate = -1, fast = -1;
+  double accurate = -1, fast = -1, fast12 = -1;
 };
 Bounds bounds_for(const std::string& scene) {
   std::ifstream in(SHADEPROOF_BOUNDS_FILE);
@@ -42,9 +44,30 @@ Bounds bounds_for(const std::string& scene) {
     std::istringstream fields(line);
     std::string name;
     Bounds b;
-    if (fields >> name >> b.accurate >> b.fast && name == scene) return b;
+    if (fields >> name >> b.accurate >> b.fast >> b.fast12 && name == scene) return b;
   }
   return {};
+}
+
+bool twelve_bit_estimates(const std::string& target_name) {
+  return target_name == "AVX2" || target_name == "SSE4" || target_name == "SSSE3";
+}
+
+// The configurations measured: both modes on the dispatched target, and fast mode on AVX2
+// when this CPU has it and dispatches to another (so that an AVX-512 machine holds the 12-bit
+// estimates to their bounds too).
+struct Configuration {
+  Mode mode;
+  Target target;
+};
+std::vector<Configuration> configurations() {
+  std::vector<Configuration> out = {{Mode::accurate, Target::automatic},
+                                    {Mode::fast, Target::automatic}};
+  const auto targets = supported_targets();
+  if (!targets.empty() && targets.front() != Target::avx2 &&
+      std::find(targets.begin(), targets.end(), Target::avx2) != targets.end())
+    out.push_back({Mode::fast, Target::avx2});
+  return out;
 }
 
 class Agreement : public ::testing::TestWithParam<std::string> {};
@@ -66,11 +89,14 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
   floor_options.inputs_float32 = true;
   const model::Image floor = reference::render(scene, floor_options);
   double worst_by_mode[2] = {0, 0};  // accurate, fast
-  for (Mode mode : {Mode::accurate, Mode::fast}) {
+  for (const Configuration& c : configurations()) {
+    const Mode mode = c.mode;
     Options o;
     o.mode = mode;
+    o.target = c.target;
     o.threads = 2;
-    const model::Image got = render(scene, o);
+    Log log;
+    const model::Image got = render(scene, o, &log);
     ASSERT_EQ(got.pixel_count(), want.pixel_count());
     std::size_t mismatches = 0;
     std::ostringstream first;
@@ -106,16 +132,17 @@ TEST_P(Agreement, CoverageMatchesTheReferenceExactly) {
       }
     }
     EXPECT_EQ(mismatches, 0u) << GetParam() << ", mode " << int(mode) << ":\n" << first.str();
-    const std::string m = mode == Mode::accurate ? "accurate" : "fast";
+    const bool fast12 = mode == Mode::fast && twelve_bit_estimates(log.target);
+    const std::string m = mode == Mode::accurate ? "accurate" : fast12 ? "fast12" : "fast";
     RecordProperty("worst_relative_" + m, std::to_string(worst_rel));
     RecordProperty("worst_floor_ratio_" + m, std::to_string(worst_ratio));
     std::printf("%-28s %-8s worst relative %.3g, worst e/(2 floor + 4 ulp) %.3g at (%zu, %zu)"
                 " (e %.3g ulp, floor %.3g ulp)\n",
                 GetParam().c_str(), m.c_str(), worst_rel, worst_ratio,
                 worst_pixel % want.width, worst_pixel / want.width, worst_e_ulp, worst_floor_ulp);
-    worst_by_mode[mode == Mode::accurate ? 0 : 1] = worst_ratio;
+    if (c.target == Target::automatic) worst_by_mode[mode == Mode::accurate ? 0 : 1] = worst_ratio;
     const Bounds b = bounds_for(GetParam());
-    const double bound = mode == Mode::accurate ? b.accurate : b.fast;
+    const double bound = mode == Mode::accurate ? b.accurate : fast12 ? b.fast12 : b.fast;
     ASSERT_GE(bound, 0) << GetParam() << " has no line in " << SHADEPROOF_BOUNDS_FILE;
     EXPECT_LE(worst_ratio, bound) << GetParam() << ", mode " << m << ", worst at ("
                                   << worst_pixel % want.width << ", "
