@@ -37,8 +37,9 @@ using detail::Backend;
 // selects, 1 − δ, six products in double); N·H > 0 and N·L > 0 with their selects 4; the
 // specular terms 6 and the sum 6.
 // Fast 102: S − P 9; its normalisation with the length 17; attenuation 11; N·L 5; Lambert and
-// the terms 7; L + V 3, H = (L + V)/‖L + V‖ 16, N·H 5; δ 1; the power 12 (compare and two selects, the floor's compare and select, 1 − δ,
-// six products in float); N·H > 0 and N·L > 0 with their selects 4; the terms 6 and the sum 6.
+// the terms 7; L + V 3, H = (L + V)/‖L + V‖ 16, N·H 5; δ 1; the power 12 (compare and two
+// selects, the floor's compare and select, 1 − δ, six products in float); N·H > 0 and N·L > 0
+// with their selects 4; the terms 6 and the sum 6.
 constexpr double kBlinnFlopsAccurate = 164;
 constexpr double kBlinnFlopsFast = 102;
 
@@ -100,8 +101,9 @@ void BM_ShadeKernel(benchmark::State& state, Target target, detail::SpecKind spe
   if (spec == detail::SpecKind::blinn) {
     static std::map<Target, double> peak;
     if (!peak.count(target)) peak[target] = fma_peak_flops(*b);
+    const double flops = accurate ? kBlinnFlopsAccurate : kBlinnFlopsFast;
     state.counters["fma_peak_fraction"] = benchmark::Counter(
-        pixel_lights * (accurate ? kBlinnFlopsAccurate : kBlinnFlopsFast) / peak[target], benchmark::Counter::kIsRate);
+        pixel_lights * flops / peak[target], benchmark::Counter::kIsRate);
   }
   state.SetLabel(std::string(b->name) + " " + detail::kernel_name(draw.key));
 }
@@ -131,19 +133,21 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
   state.SetLabel(log.target + (generic ? " generic" : " specialised"));
 }
 
-// The set-up stages in double: frame (vertices, normals), triangles, binning.
-// All threads, the frame reused as Renderer does.
-void BM_Setup(benchmark::State& state, const model::Scene& scene) {
-  detail::Frame f;
-  detail::prepare_frame(scene, Mode::accurate, f);  // warm-up: first touch of every buffer
+// The set-up stages in double: frame (vertices, normals), triangles, binning (the vertex
+// colours zeroed, not lit).
+void set_up(const model::Scene& scene, detail::Frame& f) {
+  detail::prepare_frame(scene, Mode::accurate, f);
   for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
   detail::setup_triangles(f);
   detail::bin_triangles(f);
+}
+
+// The set-up stages, all threads, the frame reused as Renderer does.
+void BM_Setup(benchmark::State& state, const model::Scene& scene) {
+  detail::Frame f;
+  set_up(scene, f);  // warm-up: first touch of every buffer
   for (auto _ : state) {
-    detail::prepare_frame(scene, Mode::accurate, f);
-    for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
-    detail::setup_triangles(f);
-    detail::bin_triangles(f);
+    set_up(scene, f);
     benchmark::DoNotOptimize(f.bin_items.data());
   }
   state.counters["triangles/s"] = benchmark::Counter(
@@ -151,13 +155,10 @@ void BM_Setup(benchmark::State& state, const model::Scene& scene) {
       benchmark::Counter::kIsRate);
 }
 
-// Binning alone: the frame and its triangles set up once, then bin_triangles repeated.
+// Binning alone: the frame set up once, then bin_triangles repeated.
 void BM_Binning(benchmark::State& state, const model::Scene& scene) {
   detail::Frame f;
-  detail::prepare_frame(scene, Mode::accurate, f);
-  for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
-  detail::setup_triangles(f);
-  detail::bin_triangles(f);  // warm-up: first touch of the bins
+  set_up(scene, f);  // warm-up: first touch of the bins
   for (auto _ : state) {
     detail::bin_triangles(f);
     benchmark::DoNotOptimize(f.bin_items.data());

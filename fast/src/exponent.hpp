@@ -17,9 +17,10 @@ inline constexpr float kMaxSquaringExponent = 1048576.0f;
 inline constexpr std::uint32_t kFloatSquaringLimit = 1024;
 
 // n; k = n where n is an integer in [1, 2²⁰] (raised by squaring), else 0; and, for the fast
-// mode's squaring in float (k < kFloatSquaringLimit), the floor x₀ ≥ 2^(−120/k) at or below which xᵏ < 2⁻¹²⁰ is given
-// as 0: above it every partial power xʲ, j ≤ k, is at least xᵏ > 2⁻¹²⁰ (less its rounding,
-// ≤ 2⁻⁴ relative for k ≤ 2²⁰), a normal float, so no product is a slow subnormal assist.
+// mode's squaring in float (k < kFloatSquaringLimit), the floor x₀ ≥ 2^(−120/k) at or below
+// which xᵏ < 2⁻¹²⁰ is given as 0: above it every partial power xʲ, j ≤ k, is at least
+// xᵏ > 2⁻¹²⁰ (less its rounding, ≤ 2⁻⁴ relative for k ≤ 2²⁰), a normal float, so no product
+// is a slow subnormal assist.
 struct Exponent {
   float n = 1;
   std::uint32_t k = 1;

@@ -203,38 +203,19 @@ HWY_INLINE VF<D> Reciprocal(D d, VF<D> x) {
 
 // A power of two 2^−e with 2^e ≤ m < 2^(e+1), for m normal, positive, finite: the exponent
 // bits mirrored around the bias (exact).
+// The power of two 2^e with 2^e ≤ m < 2^(e+1), for m normal, positive, finite: m's exponent
+// bits alone (exact).
+template <class D>
+HWY_INLINE VF<D> PowerOfTwo(D d, VF<D> m) {
+  const hn::RebindToSigned<D> di;
+  return hn::BitCast(d, hn::And(hn::BitCast(di, m), hn::Set(di, 0x7F800000)));
+}
+
 template <class D>
 HWY_INLINE VF<D> InversePowerOfTwo(D d, VF<D> m) {
   const hn::RebindToSigned<D> di;
-  const auto exponent = hn::And(hn::BitCast(di, m), hn::Set(di, 0x7F800000));
+  const auto exponent = hn::BitCast(di, PowerOfTwo(d, m));
   return hn::BitCast(d, hn::Sub(hn::Set(di, 0x7F000000), exponent));
-}
-
-// v/|v|, and |v| in *length when asked. Accurate: v is first scaled by a power of two near
-// 1/max|vᵢ| (exact; no overflow or underflow in the squares for any finite normal input),
-// then each component divided by the correctly rounded length: ≤ 2.5 ulp per component of
-// the exact unit vector, for any finite v with a normal largest component. Fast: v times
-// ReciprocalSqrt<fast>(v·v): ≤ 4 ulp, for 2⁻⁶³ < |v| < 2⁶³. v = 0 gives 0 in both.
-template <bool kAccurate, class D>
-HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
-  const VF<D> zero = hn::Zero(d);
-  if constexpr (kAccurate) {
-    const VF<D> m = hn::Max(hn::Abs(v.x), hn::Max(hn::Abs(v.y), hn::Abs(v.z)));
-    const VF<D> s = InversePowerOfTwo(d, m);
-    const V3<D> w = Scale3<D>(s, v);
-    const VF<D> len = hn::Sqrt(Dot<D>(w, w));
-    const auto nonzero = hn::Gt(m, zero);
-    if (length != nullptr) *length = hn::Div(len, s);
-    return {hn::IfThenElseZero(nonzero, hn::Div(w.x, len)),
-            hn::IfThenElseZero(nonzero, hn::Div(w.y, len)),
-            hn::IfThenElseZero(nonzero, hn::Div(w.z, len))};
-  } else {
-    const VF<D> len2 = Dot<D>(v, v);
-    const auto nonzero = hn::Gt(len2, zero);
-    const VF<D> inv = hn::IfThenElseZero(nonzero, ReciprocalSqrt<false>(d, len2));
-    if (length != nullptr) *length = hn::Mul(len2, inv);
-    return Scale3<D>(inv, v);
-  }
 }
 
 // A vector prepared for CosineBetween: scaled by a power of two s near 1/max|aᵢ| (exact), the
@@ -254,8 +235,8 @@ HWY_INLINE ScaledVector<D> ScaleForCosine(D d, const V3<D>& a) {
   return {wa, hn::Sqrt(Dot<D>(wa, wa)), ma, s};
 }
 
-// a/|a| from its prepared form: the same bits as Normalize<accurate>(a) (the same scaling,
-// length and divisions), ≤ 2.5 ulp per component. The zero vector gives 0.
+// a/|a| from its prepared form (Normalize<accurate>): each component divided by the correctly
+// rounded length, ≤ 2.5 ulp per component. The zero vector gives 0.
 template <class D>
 HWY_INLINE V3<D> UnitOf(D d, const ScaledVector<D>& a) {
   const auto nonzero = hn::Gt(a.max_abs, hn::Zero(d));
@@ -264,13 +245,31 @@ HWY_INLINE V3<D> UnitOf(D d, const ScaledVector<D>& a) {
           hn::IfThenElseZero(nonzero, hn::Div(a.w.z, a.length))};
 }
 
-// |a| from its prepared form: the same bits as Normalize<accurate>'s length (its division by
-// the power of two s is exact, so it is the multiplication by 1/s, also a power of two).
+// |a| from its prepared form: the scaled length times 1/s = 2^e (exact).
 template <class D>
 HWY_INLINE VF<D> LengthOf(D d, const ScaledVector<D>& a) {
-  const hn::RebindToSigned<D> di;
-  const auto exponent = hn::And(hn::BitCast(di, a.max_abs), hn::Set(di, 0x7F800000));
-  return hn::Mul(a.length, hn::BitCast(d, exponent));  // 2^e·|s·a|, s = 2^−e
+  return hn::Mul(a.length, PowerOfTwo(d, a.max_abs));
+}
+
+// v/|v|, and |v| in *length when asked. Accurate: v is first scaled by a power of two near
+// 1/max|vᵢ| (exact; no overflow or underflow in the squares for any finite normal input),
+// then each component divided by the correctly rounded length: ≤ 2.5 ulp per component of
+// the exact unit vector, for any finite v with a normal largest component. Fast: v times
+// ReciprocalSqrt<fast>(v·v): ≤ 4 ulp, for 2⁻⁶³ < |v| < 2⁶³. v = 0 gives 0 in both.
+template <bool kAccurate, class D>
+HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
+  if constexpr (kAccurate) {
+    const ScaledVector<D> a = ScaleForCosine(d, v);
+    if (length != nullptr) *length = LengthOf(d, a);
+    return UnitOf(d, a);
+  } else {
+    const VF<D> zero = hn::Zero(d);
+    const VF<D> len2 = Dot<D>(v, v);
+    const auto nonzero = hn::Gt(len2, zero);
+    const VF<D> inv = hn::IfThenElseZero(nonzero, ReciprocalSqrt<false>(d, len2));
+    if (length != nullptr) *length = hn::Mul(len2, inv);
+    return Scale3<D>(inv, v);
+  }
 }
 
 // The cosine of the angle between a and b, a·b/(|a||b|), from the vectors as given rather

@@ -59,6 +59,13 @@ HWY_INLINE void ForEachVectorOfSpan(D d, const detail::SpanRow& row, Body&& body
     body(row.y, x, row.lo, hn::FirstN(d, static_cast<std::size_t>(row.hi - x + 1)));
 }
 
+// ForEachVectorOfSpan for each of the spans [first, last).
+template <class D, class Body>
+HWY_INLINE void ForEachVectorOfSpans(D d, const detail::SpanRow* first,
+                                     const detail::SpanRow* last, Body&& body) {
+  for (; first != last; ++first) ForEachVectorOfSpan(d, *first, body);
+}
+
 // Finds the row spans of `tri` in the tile (exact integers, span.hpp: RowSpans from
 // kWalkedRows rows on, whose set-up costs what row_span's divisions on two rows do), appends
 // them to the scratch's span list and calls body(span) for each.
@@ -189,8 +196,8 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
     Plane screen[3];
     if (affine)
       for (int i = 0; i < 3; ++i) screen[i] = detail::screen_barycentric(tri, i);
-    for (std::uint32_t span = first_span; span < last_span; ++span)
-    ForEachVectorOfSpan(d, s.spans[span], [&](int y, int x, int lo, auto in_span) {
+    ForEachVectorOfSpans(d, s.spans.data() + first_span, s.spans.data() + last_span,
+                         [&](int y, int x, int lo, auto in_span) {
       const std::size_t pixel = r.local(x, y);
       const auto m = hn::And(in_span,
                              hn::RebindMask(d, hn::Eq(hn::LoadU(du, s.id + pixel), id)));
@@ -335,10 +342,9 @@ inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::
 // One tile pass alone (benchmarks): the visibility pass; the visibility and shading passes
 // (the second needs the first's buffers); or the store, of whatever the scratch holds.
 inline void RenderTilePass(const detail::Frame& f, int tile, TileScratch& s, model::Image& image,
-                           detail::TilePass pass) {
+                           detail::TileCounts& counts, detail::TilePass pass) {
   const TileRect r = TileRectOf(f, tile);
   const detail::Frame::Bin bin = f.bin(tile);
-  detail::TileCounts counts;
   switch (pass) {
     case detail::TilePass::visibility: VisibilityPass(f, bin, r, s); break;
     case detail::TilePass::visibility_and_shading:

@@ -58,32 +58,42 @@ void LightVertices(detail::Frame& f) {
   }
 }
 
-// Tiles in parallel (in the caller's task arena); each tile's pixels depend only on its bin,
-// so the image is identical for any thread count. The pixel counts are integer sums, the same
-// in any order: each range of tiles adds its own to the frame's (nothing allocated per frame).
-void RenderTiles(detail::Workspace& w, model::Image& image, detail::TileCounts* counts) {
+// Calls tile(t, scratch, counts) for every tile t of the workspace's frame, in parallel (in
+// the caller's task arena), each range of tiles with its thread's scratch and its own counts,
+// then fences the streamed stores before the image is read. The counts are integer sums, the
+// same in any order: each range adds its own to the returned total (nothing allocated).
+template <class Tile>
+detail::TileCounts ForEachTile(detail::Workspace& w, const Tile& tile) {
   const detail::Frame& f = w.frame;
-  const int tiles = f.tiles_x * f.tiles_y;
   std::atomic<std::uint64_t> covered{0}, nonfinite{0};
-  tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
-    detail::TileScratch& s = *w.scratch.local();
-    detail::TileCounts here;
-    for (int t = r.begin(); t != r.end(); ++t) RenderTile(f, t, s, image, here);
-    hwy::FlushStream();  // the tiles' streamed stores, before the image is read
-    covered.fetch_add(here.covered, std::memory_order_relaxed);
-    nonfinite.fetch_add(here.nonfinite, std::memory_order_relaxed);
-  });
-  counts->covered += covered.load();
-  counts->nonfinite += nonfinite.load();
-}
-
-void TilePassAlone(detail::Workspace& w, model::Image& image, detail::TilePass pass) {
-  const detail::Frame& f = w.frame;
   tbb::parallel_for(tbb::blocked_range<int>(0, f.tiles_x * f.tiles_y, 1),
                     [&](const tbb::blocked_range<int>& r) {
     detail::TileScratch& s = *w.scratch.local();
-    for (int t = r.begin(); t != r.end(); ++t) RenderTilePass(f, t, s, image, pass);
+    detail::TileCounts here;
+    for (int t = r.begin(); t != r.end(); ++t) tile(t, s, here);
     hwy::FlushStream();
+    covered.fetch_add(here.covered, std::memory_order_relaxed);
+    nonfinite.fetch_add(here.nonfinite, std::memory_order_relaxed);
+  });
+  detail::TileCounts total;
+  total.covered = covered.load();
+  total.nonfinite = nonfinite.load();
+  return total;
+}
+
+// Each tile's pixels depend only on its bin, so the image is identical for any thread count.
+void RenderTiles(detail::Workspace& w, model::Image& image, detail::TileCounts* counts) {
+  const detail::TileCounts total = ForEachTile(w, [&](int t, detail::TileScratch& s,
+                                                      detail::TileCounts& here) {
+    RenderTile(w.frame, t, s, image, here);
+  });
+  counts->covered += total.covered;
+  counts->nonfinite += total.nonfinite;
+}
+
+void TilePassAlone(detail::Workspace& w, model::Image& image, detail::TilePass pass) {
+  ForEachTile(w, [&](int t, detail::TileScratch& s, detail::TileCounts& here) {
+    RenderTilePass(w.frame, t, s, image, here, pass);
   });
 }
 

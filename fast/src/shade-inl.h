@@ -180,9 +180,9 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
                                              hn::LoadU(d, in[8] + i)};
     auto from = [&](const V3<D>& origin) { return Sub3<D>(Sub3<D>(origin, A), O); };  // origin − P
     // The interpolated normal as given (accurate mode forms its cosines from it, prepared once
-    // per point: Ns) and unit: in accurate mode from the same preparation, the same bits as
-    // Normalize<true>. Likewise the direction to the eye.
-    V3<D> Nraw = {hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)};
+    // per point: Ns) and unit: in accurate mode from the same preparation (as Normalize<true>
+    // forms it). Likewise the direction to the eye.
+    const V3<D> Nraw = {hn::LoadU(d, in[3] + i), hn::LoadU(d, in[4] + i), hn::LoadU(d, in[5] + i)};
     ScaledVector<D> Ns = {Nraw, zero, zero, zero};
     V3<D> Nrm;
     if constexpr (kAccurate) {
@@ -211,8 +211,7 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     if (kGeneric || p.two_sided) {  // two_sided: N ← −N where N·V < 0
       const auto back = hn::Lt(NoV, zero);
       Nrm = Select3<D>(back, Neg3<D>(Nrm), Nrm);
-      Nraw = Select3<D>(back, Neg3<D>(Nraw), Nraw);
-      Ns.w = Select3<D>(back, Neg3<D>(Ns.w), Ns.w);  // the same scaling and length
+      if constexpr (kAccurate) Ns.w = Select3<D>(back, Neg3<D>(Ns.w), Ns.w);  // same length
       NoV = hn::Abs(NoV);
     }
     V3<D> I = {hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])};
@@ -221,13 +220,12 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     constexpr bool kUnitL = !kAccurate || kGeneric ||
                             (kSpec != SpecKind::none && kSpec != SpecKind::blinn);
     for (const DrawLight& light : p.lights) {
-      V3<D> L, to_light, to_light_lo = {zero, zero, zero};
+      V3<D> L, to_light_lo = {zero, zero, zero};
       ScaledVector<D> Ls;  // accurate: S − P (or the direction) prepared for its cosine
       VF<D> att = hn::Set(d, 1.0f);
       if (light.directional) {
         L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
              hn::Set(d, light.position[2])};
-        to_light = L;
         if constexpr (kAccurate) Ls = ScaleForCosine(d, L);
       } else {
         const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
@@ -240,26 +238,23 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
           // its rounded value and error (TwoSum): a pair that keeps N·(S − P) accurate when
           // the light grazes the surface, and |S − P| when the light nearly touches it. The
           // sum is then renormalised (TwoSum again) so that |low part| ≤ ½ ulp of the high.
+          // Prepared once for its cosine, its length and (where needed) its unit vector.
           const V3<D> D_hi = Sub3<D>(S, A);
           const V3<D> NegA = Neg3<D>(A);
           const V3<D> rest = Add3<D>(Sub3<D>(S_lo, O),
                                      V3<D>{TwoSumError<D>(S.x, NegA.x, D_hi.x),
                                            TwoSumError<D>(S.y, NegA.y, D_hi.y),
                                            TwoSumError<D>(S.z, NegA.z, D_hi.z)});
-          to_light = Add3<D>(D_hi, rest);
+          const V3<D> to_light = Add3<D>(D_hi, rest);
           to_light_lo = {TwoSumError<D>(D_hi.x, rest.x, to_light.x),
                          TwoSumError<D>(D_hi.y, rest.y, to_light.y),
                          TwoSumError<D>(D_hi.z, rest.z, to_light.z)};
-        } else {
-          // (fl(S) − A) + ((S − fl(S)) − O), rounded: the fast cosines use L alone.
-          to_light = Add3<D>(Sub3<D>(S, A), Sub3<D>(S_lo, O));
-        }
-        if constexpr (kAccurate) {
           Ls = ScaleForCosine(d, to_light);
           dist = LengthOf(d, Ls);
-          if constexpr (kUnitL) L = UnitOf(d, Ls);  // = Normalize<true>(to_light)
+          if constexpr (kUnitL) L = UnitOf(d, Ls);
         } else {
-          L = Normalize<false>(d, to_light, &dist);
+          // (fl(S) − A) + ((S − fl(S)) − O), rounded: the fast cosines use L alone.
+          L = Normalize<false>(d, Add3<D>(Sub3<D>(S, A), Sub3<D>(S_lo, O)), &dist);
         }
         if (kGeneric || light.attenuated) {
           const bool on = light.attenuated;

@@ -47,7 +47,10 @@ double power_bound(const float* in, const float* p, bool accurate, bool blinn) {
   const double aa = dot_double(in, in), bb = dot_double(in + 3, in + 3);
   const double u = 0x1p-24, n = p[0];
   double d = 0;
-  for (int k = 0; k < 3; ++k) d += (double(in[k]) - double(in[3 + k])) * (double(in[k]) - double(in[3 + k]));
+  for (int k = 0; k < 3; ++k) {
+    const double diff = double(in[k]) - double(in[3 + k]);
+    d += diff * diff;
+  }
   double delta_error = 6 * u * std::sqrt(aa * bb) + u;
   if (accurate && blinn)
     delta_error = 10.5 * u * (d / 2) + std::abs(aa - 1) / 2 + x * std::abs(std::sqrt(bb) - 1);
@@ -161,7 +164,8 @@ Contract contract_for(const std::string& name) {
       return fixed(F::normalize, accurate) + 3 * std::max(1.0, weight / len);
     };
   } else if (name == "phong_specular" || name == "blinn_specular") {
-    c.kappa = "pow (3 + 2|n ln x|; fast, integer n < 1024: 2n) + n·Δδ/(x·u), x = a·b, Δδ the error of δ = 1 − x (contracts.cpp)";
+    c.kappa = "pow (3 + 2|n ln x|; fast, integer n < 1024: 2n) + n·Δδ/(x·u), x = a·b, "
+              "Δδ the error of δ = 1 − x (contracts.cpp)";
     const bool blinn = name == "blinn_specular";
     c.bound = [blinn](const float* in, const float* p, bool accurate) {
       return power_bound(in, p, accurate, blinn);
