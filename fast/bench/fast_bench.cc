@@ -164,7 +164,7 @@ void BM_Binning(benchmark::State& state, const model::Scene& scene) {
     benchmark::DoNotOptimize(f.bin_items.data());
   }
   state.counters["triangles/s"] = benchmark::Counter(
-      static_cast<double>(f.triangles.size()) * static_cast<double>(state.iterations()),
+      static_cast<double>(f.counters.set_up) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate);
 }
 

@@ -133,6 +133,7 @@ struct ProjectedVertex {
 
 struct Counters {
   std::uint64_t triangles = 0, zero_area = 0, culled = 0, clipped = 0, dropped = 0;
+  std::uint64_t set_up = 0;  // sub-triangles written (Frame::triangles less its gaps)
 };
 
 struct Frame {
@@ -145,9 +146,12 @@ struct Frame {
   double tan_half_fov = 1, aspect = 1;
   bool accurate = true;
   std::vector<Draw> draws;
-  std::vector<Triangle> triangles;  // ascending primitive id
+  // Set-up triangles in ascending primitive id, with gaps (slots a chunk of the set-up left
+  // unused: their tile box is empty, their Triangle unwritten and never read).
+  std::vector<Triangle> triangles;
   // Per triangle, the tiles its pixel box touches: tx0, ty0, tx1, ty1 (inclusive), written by
-  // the set-up while the triangle is in cache, so that binning never reads the triangles.
+  // the set-up while the triangle is in cache, so that binning never reads the triangles;
+  // a gap's box has no tile (ty0 > ty1).
   std::vector<TileBox> tile_box;
   std::vector<float> attributes;
   int tiles_x = 0, tiles_y = 0;

@@ -3,9 +3,12 @@
 // culling, zero-area rejection, orientation (A < 0), the top-left flags, and the barycentric
 // planes. Coverage is decided later from the snapped integers alone, so it is exact.
 // In parallel: per draw, the vertices are projected and snapped once each; then fixed chunks
-// of triangles count what they emit, the counts place every chunk in the output, and each
-// chunk writes its sub-triangles there in order (ascending primitive id, for any thread
-// count). Nothing is allocated per triangle; the output vectors keep their capacity.
+// of triangles, each owning a fixed range of output slots (one per triangle, two where its
+// draw has a vertex behind the near plane, as a clipped triangle can become two), write their
+// sub-triangles there in order (ascending primitive id, for any thread count), in one pass.
+// Slots a chunk leaves unused are gaps with an empty tile box: binning lists them in no tile,
+// so nothing reads them. Nothing is allocated per triangle; the output vectors keep their
+// capacity.
 #include "clip.hpp"
 #include "frame.hpp"
 #include "span.hpp"
@@ -16,7 +19,9 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstddef>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -42,20 +47,81 @@ std::int64_t last_pixel(std::int64_t hi) {
   return t >= 0 ? t / 256 : -((-t + 255) / 256);
 }
 
+// What a set-up triangle is made of before its perspective weights: the oriented snapped
+// corners, the covered pixel box, the ids and the top-left flags (frame.hpp's Triangle).
+// Held in 64 bits each: read back as 32-bit halves of one word, neighbouring 32-bit fields
+// would be loaded together, and a load spanning two stores waits for both to retire.
+struct TriangleFields {
+  std::int64_t X[3], Y[3];
+  std::int64_t x0, y0, x1, y1;
+  std::int64_t id, draw, attr, top_left;
+};
+
 // The frame's triangles (128 bytes each, 64-byte aligned) outgrow the caches many times over
 // for a large mesh, and the tile passes read them back in another order: written with
 // non-temporal stores, whole cache lines go to memory without first being read from it (half
 // the set-up's memory traffic). The ordering is made visible by fence_streaming() before the
-// writing task ends. Bits as by plain assignment.
-void store_streaming(const Triangle& from, Triangle& to) {
+// writing task ends.
+// The perspective weights q_i = b_i/w_i with b_i = E_jk/A (span.hpp's screen_barycentric):
+// 18 correctly rounded divisions, two to an instruction. Every 16-byte store is formed in
+// registers: a copy assembled on the stack would be read back in halves that the store buffer
+// cannot forward (a stall on each). The bits are those of
+// `t.q[i] = {b.ax / w_i, b.ay / w_i, b.c / w_i}` field by field; the padding is zero.
+void store_triangle(const TriangleFields& t, const double w[3], Triangle& to) {
+  static_assert(offsetof(Triangle, q) == 0 && offsetof(Triangle, X) == 72 &&
+                offsetof(Triangle, Y) == 84 && offsetof(Triangle, x0) == 96 &&
+                offsetof(Triangle, id) == 112 && offsetof(Triangle, draw) == 116 &&
+                offsetof(Triangle, attr) == 120 && offsetof(Triangle, top_left) == 124);
+  // Plane i is edge (i + 1 → i + 2): (−256 dY, 256 dX, dX(128 − Y_j) − dY(128 − X_j)), exact.
+  double e[9];
+  for (int i = 0; i < 3; ++i) {
+    const int j = i == 2 ? 0 : i + 1, k = j == 2 ? 0 : j + 1;
+    const std::int64_t dX = std::int64_t{t.X[k]} - t.X[j], dY = std::int64_t{t.Y[k]} - t.Y[j];
+    e[3 * i] = static_cast<double>(-256 * dY);
+    e[3 * i + 1] = static_cast<double>(256 * dX);
+    e[3 * i + 2] = static_cast<double>(dX * (128 - std::int64_t{t.Y[j]}) -
+                                       dY * (128 - std::int64_t{t.X[j]}));
+  }
+  const std::int64_t area = (std::int64_t{t.X[1]} - t.X[0]) * (std::int64_t{t.Y[2]} - t.Y[0]) -
+                            (std::int64_t{t.X[2]} - t.X[0]) * (std::int64_t{t.Y[1]} - t.Y[0]);
+  const double a = static_cast<double>(area);
+  const auto word = [](std::int64_t lo, std::int64_t hi) {  // lo's and hi's low 32 bits
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(lo) & 0xffffffffu) |
+                                     (static_cast<std::uint64_t>(hi) << 32));
+  };
 #if defined(__SSE2__)
-  static_assert(sizeof(Triangle) % 16 == 0 && alignof(Triangle) % 16 == 0);
-  const auto* src = reinterpret_cast<const __m128i*>(&from);
+  const __m128d A = _mm_set1_pd(a);
+  const __m128d q0 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[1], e[0]), A), _mm_set1_pd(w[0]));
+  const __m128d q1 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[3], e[2]), A), _mm_set_pd(w[1], w[0]));
+  const __m128d q2 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[5], e[4]), A), _mm_set1_pd(w[1]));
+  const __m128d q3 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[7], e[6]), A), _mm_set1_pd(w[2]));
+  const __m128d q4 = _mm_div_pd(_mm_div_pd(_mm_set_pd(1.0, e[8]), A), _mm_set_pd(1.0, w[2]));
   auto* dst = reinterpret_cast<__m128i*>(&to);
-  for (std::size_t k = 0; k < sizeof(Triangle) / 16; ++k)
-    _mm_stream_si128(dst + k, _mm_load_si128(src + k));
+  _mm_stream_si128(dst + 0, _mm_castpd_si128(q0));
+  _mm_stream_si128(dst + 1, _mm_castpd_si128(q1));
+  _mm_stream_si128(dst + 2, _mm_castpd_si128(q2));
+  _mm_stream_si128(dst + 3, _mm_castpd_si128(q3));
+  _mm_stream_si128(dst + 4, _mm_unpacklo_epi64(_mm_castpd_si128(q4),
+                                               _mm_cvtsi64_si128(word(t.X[0], t.X[1]))));
+  _mm_stream_si128(dst + 5, _mm_set_epi64x(word(t.Y[1], t.Y[2]), word(t.X[2], t.Y[0])));
+  _mm_stream_si128(dst + 6, _mm_set_epi64x(word(t.x1, t.y1), word(t.x0, t.y0)));
+  _mm_stream_si128(dst + 7, _mm_set_epi64x(word(t.attr, t.top_left), word(t.id, t.draw)));
 #else
-  to = from;
+  (void)word;
+  for (int i = 0; i < 3; ++i)
+    to.q[i] = {e[3 * i] / a / w[i], e[3 * i + 1] / a / w[i], e[3 * i + 2] / a / w[i]};
+  for (int i = 0; i < 3; ++i) {
+    to.X[i] = static_cast<std::int32_t>(t.X[i]);
+    to.Y[i] = static_cast<std::int32_t>(t.Y[i]);
+  }
+  to.x0 = static_cast<std::int32_t>(t.x0);
+  to.y0 = static_cast<std::int32_t>(t.y0);
+  to.x1 = static_cast<std::int32_t>(t.x1);
+  to.y1 = static_cast<std::int32_t>(t.y1);
+  to.id = static_cast<std::uint32_t>(t.id);
+  to.draw = static_cast<std::uint32_t>(t.draw);
+  to.attr = static_cast<std::uint32_t>(t.attr);
+  to.top_left = static_cast<std::uint8_t>(t.top_left);
 #endif
 }
 void fence_streaming() {
@@ -64,22 +130,26 @@ void fence_streaming() {
 #endif
 }
 
-// What one chunk of triangles produced: counted in the first pass, written in the second.
-struct ChunkOutput {
-  std::uint32_t first = 0, count = 0;  // triangles in the draw's range [first, last)
-  std::size_t triangles = 0;           // sub-triangles emitted
-  std::size_t triangle_offset = 0, attribute_offset = 0;
+// A chunk of one draw's triangles, its output slots and what it counted.
+struct Chunk {
+  std::uint32_t draw = 0;
+  std::uint32_t first = 0, count = 0;  // triangles in the draw's range [first, first + count)
+  std::size_t slot = 0, slots = 0;     // its output slots [slot, slot + slots)
+  std::size_t attribute_offset = 0;
   Counters counters;
 };
+
+// The tile box of a gap: rows 1 to 0, no tile.
+constexpr TileBox kNoTiles = {0, 1, 0, 0};
 
 class TriangleBuilder {
  public:
   TriangleBuilder(const Frame& f, std::uint32_t draw_index, const ProjectedVertex* projected)
       : f_(f), draw_index_(draw_index), draw_(f.draws[draw_index]), projected_(projected) {}
 
-  // Sets up triangle t. Counting pass (out == nullptr): returns the number of sub-triangles
-  // it emits and adds to `counters`. Writing pass: the same sub-triangles written to out[0..),
-  // their tile boxes to box[0..) and their attributes from *attr on (advanced).
+  // Sets up triangle t: its sub-triangles (0, 1, or 2 when clipped) written to out[0..),
+  // their tile boxes to box[0..) and their attributes from *attr on (advanced); returns how
+  // many, and adds to `counters`.
   int add(std::uint32_t t, Counters& counters, Triangle* out, TileBox* box, float*& attr) const {
     const auto& tri = draw_.object->mesh.triangles[t];
     ++counters.triangles;
@@ -116,8 +186,7 @@ class TriangleBuilder {
         ++counters.dropped;
         continue;
       }
-      emitted += add_sub_triangle(t, sub, X, Y, counters, out == nullptr ? nullptr : out + emitted,
-                                  box == nullptr ? nullptr : box + emitted, attr);
+      emitted += add_sub_triangle(t, sub, X, Y, counters, out + emitted, box + emitted, attr);
     }
     return emitted;
   }
@@ -171,10 +240,8 @@ class TriangleBuilder {
     const auto y1 =
         static_cast<std::int32_t>(std::min<std::int64_t>(last_pixel(max_y), f_.height - 1));
     if (x0 > x1 || y0 > y1) return 0;  // no pixel centre inside the box
-    if (result == nullptr) return 1;  // counting pass
 
-    // Formed in registers and on the stack, then streamed to the frame (store_streaming).
-    Triangle out;
+    TriangleFields out;
     for (int i = 0; i < 3; ++i) {
       out.X[i] = oX[i];
       out.Y[i] = oY[i];
@@ -190,18 +257,13 @@ class TriangleBuilder {
     for (int e = 0; e < 3; ++e) {
       const int i = e, j = (e + 1) % 3;
       const std::int64_t dX = out.X[j] - out.X[i], dY = out.Y[j] - out.Y[i];
-      if ((dY == 0 && dX < 0) || dY > 0) out.top_left |= static_cast<std::uint8_t>(1 << e);
+      if ((dY == 0 && dX < 0) || dY > 0) out.top_left |= 1 << e;
     }
-    // b_i = E_jk/A (span.hpp); q_i = b_i/w_i.
     const ClipVertex* ov[3] = {&v[order[0]], &v[order[1]], &v[order[2]]};
-    for (int i = 0; i < 3; ++i) {
-      const Plane b = screen_barycentric(out, i);
-      const double w = ov[i]->w;
-      out.q[i] = {b.ax / w, b.ay / w, b.c / w};
-    }
-    out.attr = static_cast<std::uint32_t>(attr - f_.attributes.data());
+    const double w[3] = {ov[0]->w, ov[1]->w, ov[2]->w};
+    out.attr = attr - f_.attributes.data();
     attr = write_attributes(t, ov, attr);
-    store_streaming(out, *result);
+    store_triangle(out, w, *result);
     *box = {static_cast<std::uint32_t>(x0 / kTileSize), static_cast<std::uint32_t>(y0 / kTileSize),
             static_cast<std::uint32_t>(x1 / kTileSize), static_cast<std::uint32_t>(y1 / kTileSize)};
     return 1;
@@ -284,9 +346,12 @@ constexpr std::uint32_t kChunk = 8192;  // triangles per chunk (the output never
 
 // View-space position of every mesh vertex (x = rel·right, y = rel·up, w = rel·forward,
 // rel = P − eye), snapped when in front of the near plane: each vertex once, in parallel.
-void project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
+// Returns whether any vertex is behind the near plane.
+bool project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
+  std::atomic<bool> any_behind{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draw.positions.size(), 4096),
                     [&](const tbb::blocked_range<std::size_t>& r) {
+                      bool behind = false;
                       for (std::size_t v = r.begin(); v != r.end(); ++v) {
                         ProjectedVertex& p = out[v];
                         const Vec3 rel = draw.positions[v] - f.eye;
@@ -300,8 +365,11 @@ void project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
                         p.outside = !p.behind && !TriangleBuilder::project_one(f, view, X, Y);
                         p.X = p.outside ? 0 : static_cast<std::int32_t>(X);
                         p.Y = p.outside ? 0 : static_cast<std::int32_t>(Y);
+                        behind = behind || p.behind;
                       }
+                      if (behind) any_behind.store(true, std::memory_order_relaxed);
                     });
+  return any_behind.load();
 }
 
 }  // namespace
@@ -313,68 +381,56 @@ void setup_triangles(Frame& frame) {
   for (std::size_t d = 0; d < draws; ++d)
     first_vertex[d + 1] = first_vertex[d] + frame.draws[d].positions.size();
   frame.projected.resize(first_vertex[draws]);
-  for (std::size_t d = 0; d < draws; ++d)
-    project_vertices(frame, frame.draws[d], frame.projected.data() + first_vertex[d]);
-
-  // Chunks of each draw's triangles, in draw order.
-  struct Chunk {
-    std::uint32_t draw;
-    ChunkOutput out;
-  };
+  // Chunks of each draw's triangles, in draw order, and their slots.
   std::vector<Chunk> chunks;
+  std::size_t slots = 0, attributes = 0;
   for (std::uint32_t d = 0; d < draws; ++d) {
+    const bool clips =
+        project_vertices(frame, frame.draws[d], frame.projected.data() + first_vertex[d]);
     const auto count = static_cast<std::uint32_t>(frame.draws[d].object->mesh.triangles.size());
+    const auto per_triangle = static_cast<std::size_t>(attributes_per_triangle(frame.draws[d]));
     for (std::uint32_t first = 0; first < count; first += kChunk) {
-      Chunk c{d, {}};
-      c.out.first = first;
-      c.out.count = std::min(kChunk, count - first);
+      Chunk c;
+      c.draw = d;
+      c.first = first;
+      c.count = std::min(kChunk, count - first);
+      c.slot = slots;
+      c.slots = std::size_t{c.count} * (clips ? 2 : 1);
+      c.attribute_offset = attributes;
+      slots += c.slots;
+      attributes += c.slots * per_triangle;
       chunks.push_back(c);
     }
   }
-  auto builder = [&](std::uint32_t d) {
-    return TriangleBuilder(frame, d, frame.projected.data() + first_vertex[d]);
-  };
+  // Resized, not cleared: a frame of the same size as the last constructs nothing, and every
+  // slot is written below (a triangle or a gap).
+  frame.triangles.resize(slots);
+  frame.attributes.resize(attributes);
+  frame.tile_box.resize(slots);
   tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
     Chunk& c = chunks[i];
-    const TriangleBuilder b = builder(c.draw);
-    float* no_attributes = nullptr;
-    for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t)
-      c.out.triangles +=
-          static_cast<std::size_t>(b.add(t, c.out.counters, nullptr, nullptr, no_attributes));
-  });
-  std::size_t triangles = 0, attributes = 0;
-  for (Chunk& c : chunks) {
-    c.out.triangle_offset = triangles;
-    c.out.attribute_offset = attributes;
-    triangles += c.out.triangles;
-    attributes += c.out.triangles *
-                  static_cast<std::size_t>(attributes_per_triangle(frame.draws[c.draw]));
-    Counters& sum = frame.counters;
-    sum.triangles += c.out.counters.triangles;
-    sum.zero_area += c.out.counters.zero_area;
-    sum.culled += c.out.counters.culled;
-    sum.clipped += c.out.counters.clipped;
-    sum.dropped += c.out.counters.dropped;
-  }
-  // Resized, not cleared: a frame of the same size as the last constructs nothing, and every
-  // element is overwritten below.
-  frame.triangles.resize(triangles);
-  frame.attributes.resize(attributes);
-  frame.tile_box.resize(triangles);
-  tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
-    const Chunk& c = chunks[i];
-    const TriangleBuilder b = builder(c.draw);
-    Counters ignored;
-    Triangle* out = frame.triangles.data() + c.out.triangle_offset;
-    TileBox* box = frame.tile_box.data() + c.out.triangle_offset;
-    float* attr = frame.attributes.data() + c.out.attribute_offset;
-    for (std::uint32_t t = c.out.first; t < c.out.first + c.out.count; ++t) {
-      const int emitted = b.add(t, ignored, out, box, attr);
+    const TriangleBuilder b(frame, c.draw, frame.projected.data() + first_vertex[c.draw]);
+    Triangle* out = frame.triangles.data() + c.slot;
+    TileBox* box = frame.tile_box.data() + c.slot;
+    float* attr = frame.attributes.data() + c.attribute_offset;
+    for (std::uint32_t t = c.first; t < c.first + c.count; ++t) {
+      const int emitted = b.add(t, c.counters, out, box, attr);
       out += emitted;
       box += emitted;
     }
+    std::fill(box, frame.tile_box.data() + c.slot + c.slots, kNoTiles);
+    c.counters.set_up = static_cast<std::uint64_t>(out - (frame.triangles.data() + c.slot));
     fence_streaming();
   });
+  Counters& sum = frame.counters;
+  for (const Chunk& c : chunks) {
+    sum.triangles += c.counters.triangles;
+    sum.zero_area += c.counters.zero_area;
+    sum.culled += c.counters.culled;
+    sum.clipped += c.counters.clipped;
+    sum.dropped += c.counters.dropped;
+    sum.set_up += c.counters.set_up;
+  }
 }
 
 }  // namespace shadeproof::fast::detail
