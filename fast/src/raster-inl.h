@@ -66,9 +66,51 @@ HWY_INLINE void ForEachVectorOfSpans(D d, const detail::SpanRow* first,
   for (; first != last; ++first) ForEachVectorOfSpan(d, *first, body);
 }
 
-// Finds the row spans of `tri` in the tile (exact integers, span.hpp: RowSpans from
-// kWalkedRows rows on, whose set-up costs what row_span's divisions on two rows do), appends
-// them to the scratch's span list and calls body(span) for each.
+// The row spans of a triangle whose pixels in the tile [xa, xb] × [ya, yb] fit one vector
+// per row and whose snapped extents W, H (max − min of its corners' X and Y) are below 2¹⁴
+// (64 pixels): the edge functions E(x) = K − 256·dY·x of row_edge at every lane of every
+// row, one row past the box included, are below (H + 256)·W + (W + 256·N)·H < 2³¹ in
+// magnitude, so they are evaluated exactly in int32 lanes — per lane −256·dY, per row +256·dX
+// — and the inside test E ≤ t is row_span's: the same spans, without its per-edge branches.
+// A convex triangle covers one run of each row, so the span is the first true lane and the
+// count of true lanes. False when the triangle is not so narrow (nothing emitted).
+template <class Emit>
+HWY_INLINE bool NarrowRowSpans(const Triangle& tri, int ya, int yb, int xa, int xb, Emit&& emit) {
+  const hn::ScalableTag<std::int32_t> di;
+  constexpr std::int32_t kLimit = std::int32_t{1} << 14;
+  const auto [min_x, max_x] = std::minmax({tri.X[0], tri.X[1], tri.X[2]});
+  const auto [min_y, max_y] = std::minmax({tri.Y[0], tri.Y[1], tri.Y[2]});
+  if (xb - xa >= static_cast<int>(hn::Lanes(di)) || max_x - min_x >= kLimit ||
+      max_y - min_y >= kLimit)
+    return false;
+  const std::int64_t py = 256 * static_cast<std::int64_t>(ya) + 128;
+  const auto iota = hn::Iota(di, 0);
+  hn::Vec<decltype(di)> E[3], row_step[3], bound[3];
+  for (int e = 0; e < 3; ++e) {
+    const auto [dX, dY, t, K] = detail::row_edge(tri, e, py);
+    E[e] = hn::Add(hn::Set(di, static_cast<std::int32_t>(K - 256 * dY * xa)),
+                   hn::Mul(iota, hn::Set(di, static_cast<std::int32_t>(-256 * dY))));
+    row_step[e] = hn::Set(di, static_cast<std::int32_t>(256 * dX));
+    bound[e] = hn::Set(di, static_cast<std::int32_t>(t + 1));  // E ≤ t ⇔ E < t + 1
+  }
+  const auto in_box = hn::FirstN(di, static_cast<std::size_t>(xb - xa + 1));
+  for (int y = ya; y <= yb; ++y) {
+    const auto inside =
+        hn::And(in_box, hn::And(hn::Lt(E[0], bound[0]),
+                                hn::And(hn::Lt(E[1], bound[1]), hn::Lt(E[2], bound[2]))));
+    if (!hn::AllFalse(di, inside)) {
+      const int lo = xa + static_cast<int>(hn::FindKnownFirstTrue(di, inside));
+      emit(y, lo, lo + static_cast<int>(hn::CountTrue(di, inside)) - 1);
+    }
+    for (int e = 0; e < 3; ++e) E[e] = hn::Add(E[e], row_step[e]);
+  }
+  return true;
+}
+
+// Finds the row spans of `tri` in the tile (exact integers: NarrowRowSpans for a triangle
+// one vector wide; else span.hpp's RowSpans from kWalkedRows rows on, whose set-up costs what
+// row_span's divisions on two rows do), appends them to the scratch's span list and calls
+// body(span) for each.
 inline constexpr int kWalkedRows = 4;
 template <class Body>
 HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScratch& s,
@@ -79,6 +121,7 @@ HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScrat
     s.spans.push_back({y, lo, hi});
     body(s.spans.back());
   };
+  if (NarrowRowSpans(tri, ya, yb, xa, xb, emit)) return;
   int lo, hi;
   if (yb - ya >= kWalkedRows) {  // many rows: the bounds carried from row to row
     detail::RowSpans rows(tri, ya, xa, xb);
