@@ -25,6 +25,10 @@ struct Backend {
   // in: 9 channels as ShadePoints (shade-inl.h), the offsets may be null.
   void (*shade_points)(const KernelKey& key, const DrawParams& params, std::size_t n,
                        const float* const* in, float* const* out);
+  // The row spans of a triangle one vector wide (raster-inl.h's NarrowRowSpans), for tests:
+  // rows ya..yb cropped to [xa, xb], the non-empty spans written to out (one per row at most);
+  // returns their count, or −1 where the triangle is not narrow enough for that method.
+  int (*narrow_row_spans)(const Triangle& tri, int ya, int yb, int xa, int xb, SpanRow* out);
   std::size_t lanes;  // float32 lanes per vector
   double (*fma_peak_loop)(std::size_t iterations);  // returns a value to keep the loop alive
 };

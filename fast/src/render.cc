@@ -116,10 +116,19 @@ double FmaPeakLoop(std::size_t iterations) {
   return static_cast<double>(hn::GetLane(sum));
 }
 
+int NarrowRowSpansInto(const Triangle& tri, int ya, int yb, int xa, int xb,
+                       detail::SpanRow* out) {
+  int n = 0;
+  const bool narrow =
+      NarrowRowSpans(tri, ya, yb, xa, xb, [&](int y, int lo, int hi) { out[n++] = {y, lo, hi}; });
+  return narrow ? n : -1;
+}
+
 const detail::Backend* GetBackend() {
   static const detail::Backend backend = {
-      hwy::TargetName(HWY_TARGET), &LightVertices, &RenderTiles, &TilePassAlone, &ShadePointsWith,
-      hn::Lanes(hn::ScalableTag<float>()), &FmaPeakLoop};
+      hwy::TargetName(HWY_TARGET), &LightVertices,        &RenderTiles,
+      &TilePassAlone,              &ShadePointsWith,      &NarrowRowSpansInto,
+      hn::Lanes(hn::ScalableTag<float>()),                &FmaPeakLoop};
   return &backend;
 }
 
