@@ -111,7 +111,7 @@ void world_vertices(Draw& draw, const Vec3& eye) {
   const model::Mesh& mesh = object.mesh;
   const std::size_t count = mesh.positions.size();
   draw.positions.resize(count);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t v = r.begin(); v != r.end(); ++v)
                         draw.positions[v] =
@@ -147,7 +147,7 @@ void world_vertices(Draw& draw, const Vec3& eye) {
     // By the inverse transpose of the transform's upper 3×3, renormalised.
     const Eigen::Matrix3d normal_matrix =
         object.transform.topLeftCorner<3, 3>().inverse().transpose();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t v = r.begin(); v != r.end(); ++v)
                           draw.vertices[v] = {pos(v), (normal_matrix * (*given)[v]).normalized()};

@@ -342,14 +342,14 @@ int attributes_per_triangle(const Draw& d) {
                                                 : kFlatAttributes;
 }
 
-constexpr std::uint32_t kChunk = 8192;  // triangles per chunk (the output never depends on it)
+constexpr std::uint32_t kChunk = 2048;  // triangles per chunk (the output never depends on it)
 
 // View-space position of every mesh vertex (x = rel·right, y = rel·up, w = rel·forward,
 // rel = P − eye), snapped when in front of the near plane: each vertex once, in parallel.
 // Returns whether any vertex is behind the near plane.
 bool project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
   std::atomic<bool> any_behind{false};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draw.positions.size(), 4096),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draw.positions.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       bool behind = false;
                       for (std::size_t v = r.begin(); v != r.end(); ++v) {
