@@ -12,13 +12,16 @@ namespace shadeproof::fast::detail {
 
 // Edge e = (i → j) as a plane over pixel indices: E_ij(P) = (Xj − Xi)(Py − Yi) − (Yj − Yi)(Px − Xi)
 // with P = (256x + 128, 256y + 128), i.e. E = −256·dY·x + 256·dX·y + dX(128 − Yi) − dY(128 − Xi).
-// Integers below 2^53, so every coefficient is exact.
-inline Plane edge_plane(const Triangle& t, int e) {
+// Integers below 2^53, so every coefficient is exact. Of the snapped corners X[3], Y[3]
+// (any integer type), or of a set-up triangle's.
+template <class Int>
+Plane edge_plane(const Int (&X)[3], const Int (&Y)[3], int e) {
   const int i = e, j = e == 2 ? 0 : e + 1;
-  const std::int64_t dX = std::int64_t{t.X[j]} - t.X[i], dY = std::int64_t{t.Y[j]} - t.Y[i];
+  const std::int64_t dX = std::int64_t{X[j]} - X[i], dY = std::int64_t{Y[j]} - Y[i];
   return {static_cast<double>(-256 * dY), static_cast<double>(256 * dX),
-          static_cast<double>(dX * (128 - std::int64_t{t.Y[i]}) - dY * (128 - std::int64_t{t.X[i]}))};
+          static_cast<double>(dX * (128 - std::int64_t{Y[i]}) - dY * (128 - std::int64_t{X[i]}))};
 }
+inline Plane edge_plane(const Triangle& t, int e) { return edge_plane(t.X, t.Y, e); }
 
 // The screen barycentric b_i = E_jk/A (j, k the other two vertices in order), A the doubled
 // area of the oriented triangle (A < 0, exact): one division per coefficient, correctly

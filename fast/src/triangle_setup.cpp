@@ -72,19 +72,16 @@ void store_triangle(const TriangleFields& t, const double w[3], Triangle& to) {
                 offsetof(Triangle, Y) == 84 && offsetof(Triangle, x0) == 96 &&
                 offsetof(Triangle, id) == 112 && offsetof(Triangle, draw) == 116 &&
                 offsetof(Triangle, attr) == 120 && offsetof(Triangle, top_left) == 124);
-  // Plane i is edge (i + 1 → i + 2): (−256 dY, 256 dX, dX(128 − Y_j) − dY(128 − X_j)), exact.
+  // b_i = E_jk/A: plane i is edge i + 1 (span.hpp's edge_plane), A the doubled area (exact).
   double e[9];
   for (int i = 0; i < 3; ++i) {
-    const int j = i == 2 ? 0 : i + 1, k = j == 2 ? 0 : j + 1;
-    const std::int64_t dX = std::int64_t{t.X[k]} - t.X[j], dY = std::int64_t{t.Y[k]} - t.Y[j];
-    e[3 * i] = static_cast<double>(-256 * dY);
-    e[3 * i + 1] = static_cast<double>(256 * dX);
-    e[3 * i + 2] = static_cast<double>(dX * (128 - std::int64_t{t.Y[j]}) -
-                                       dY * (128 - std::int64_t{t.X[j]}));
+    const Plane E = edge_plane(t.X, t.Y, i == 2 ? 0 : i + 1);
+    e[3 * i] = E.ax;
+    e[3 * i + 1] = E.ay;
+    e[3 * i + 2] = E.c;
   }
-  const std::int64_t area = (std::int64_t{t.X[1]} - t.X[0]) * (std::int64_t{t.Y[2]} - t.Y[0]) -
-                            (std::int64_t{t.X[2]} - t.X[0]) * (std::int64_t{t.Y[1]} - t.Y[0]);
-  const double a = static_cast<double>(area);
+  const double a = static_cast<double>((t.X[1] - t.X[0]) * (t.Y[2] - t.Y[0]) -
+                                       (t.X[2] - t.X[0]) * (t.Y[1] - t.Y[0]));
   const auto word = [](std::int64_t lo, std::int64_t hi) {  // lo's and hi's low 32 bits
     return static_cast<std::int64_t>((static_cast<std::uint64_t>(lo) & 0xffffffffu) |
                                      (static_cast<std::uint64_t>(hi) << 32));
