@@ -3,9 +3,10 @@
 // culling, zero-area rejection, orientation (A < 0), the top-left flags, and the barycentric
 // planes. Coverage is decided later from the snapped integers alone, so it is exact.
 // In parallel: per draw, the vertices are projected and snapped once each; then fixed chunks
-// of triangles, each owning a fixed range of output slots (one per triangle, two where its
-// draw has a vertex behind the near plane, as a clipped triangle can become two), write their
-// sub-triangles there in order (ascending primitive id, for any thread count), in one pass.
+// of triangles, each owning a fixed range of output slots (one per triangle, two for a
+// triangle with a vertex behind the near plane, as a clipped triangle can become two), write
+// their sub-triangles there in order (ascending primitive id, for any thread count), in one
+// pass.
 // Slots a chunk leaves unused are gaps with an empty tile box: binning lists them in no tile,
 // so nothing reads them. Nothing is allocated per triangle; the output vectors keep their
 // capacity.
@@ -378,26 +379,39 @@ void setup_triangles(Frame& frame) {
   for (std::size_t d = 0; d < draws; ++d)
     first_vertex[d + 1] = first_vertex[d] + frame.draws[d].positions.size();
   frame.projected.resize(first_vertex[draws]);
-  // Chunks of each draw's triangles, in draw order, and their slots.
+  // Chunks of each draw's triangles, in draw order, and their slots: one per triangle, and a
+  // second for each triangle with a vertex behind the near plane (counted per chunk, only in
+  // a draw that has such a vertex).
   std::vector<Chunk> chunks;
-  std::size_t slots = 0, attributes = 0;
+  std::vector<bool> clips(draws);
   for (std::uint32_t d = 0; d < draws; ++d) {
-    const bool clips =
-        project_vertices(frame, frame.draws[d], frame.projected.data() + first_vertex[d]);
+    clips[d] = project_vertices(frame, frame.draws[d], frame.projected.data() + first_vertex[d]);
     const auto count = static_cast<std::uint32_t>(frame.draws[d].object->mesh.triangles.size());
-    const auto per_triangle = static_cast<std::size_t>(attributes_per_triangle(frame.draws[d]));
     for (std::uint32_t first = 0; first < count; first += kChunk) {
       Chunk c;
       c.draw = d;
       c.first = first;
       c.count = std::min(kChunk, count - first);
-      c.slot = slots;
-      c.slots = std::size_t{c.count} * (clips ? 2 : 1);
-      c.attribute_offset = attributes;
-      slots += c.slots;
-      attributes += c.slots * per_triangle;
+      c.slots = c.count;
       chunks.push_back(c);
     }
+  }
+  tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
+    Chunk& c = chunks[i];
+    if (!clips[c.draw]) return;
+    const auto& mesh = frame.draws[c.draw].object->mesh;
+    const ProjectedVertex* pv = frame.projected.data() + first_vertex[c.draw];
+    for (std::uint32_t t = c.first; t < c.first + c.count; ++t) {
+      const auto& tri = mesh.triangles[t];
+      if (pv[tri[0]].behind || pv[tri[1]].behind || pv[tri[2]].behind) ++c.slots;
+    }
+  });
+  std::size_t slots = 0, attributes = 0;
+  for (Chunk& c : chunks) {
+    c.slot = slots;
+    c.attribute_offset = attributes;
+    slots += c.slots;
+    attributes += c.slots * static_cast<std::size_t>(attributes_per_triangle(frame.draws[c.draw]));
   }
   // Resized, not cleared: a frame of the same size as the last constructs nothing, and every
   // slot is written below (a triangle or a gap).
