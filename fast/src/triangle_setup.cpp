@@ -67,13 +67,14 @@ struct TriangleFields {
 // 18 correctly rounded divisions, two to an instruction. Every 16-byte store is formed in
 // registers: a copy assembled on the stack would be read back in halves that the store buffer
 // cannot forward (a stall on each). The bits are those of
-// `t.q[i] = {b.ax / w_i, b.ay / w_i, b.c / w_i}` field by field; the padding is zero.
-void store_triangle(const TriangleFields& t, const double w[3], Triangle& to) {
+// `t.q[i] = {b.ax / w_i, b.ay / w_i, b.c / w_i}` field by field; the padding is zero. `area`
+// is the oriented corners' doubled area A (< 0, exact).
+void store_triangle(const TriangleFields& t, std::int64_t area, const double w[3], Triangle& to) {
   static_assert(offsetof(Triangle, q) == 0 && offsetof(Triangle, X) == 72 &&
                 offsetof(Triangle, Y) == 84 && offsetof(Triangle, x0) == 96 &&
                 offsetof(Triangle, id) == 112 && offsetof(Triangle, draw) == 116 &&
                 offsetof(Triangle, attr) == 120 && offsetof(Triangle, top_left) == 124);
-  // b_i = E_jk/A: plane i is edge i + 1 (span.hpp's edge_plane), A the doubled area (exact).
+  // b_i = E_jk/A: plane i is edge i + 1 (span.hpp's edge_plane).
   double e[9];
   for (int i = 0; i < 3; ++i) {
     const Plane E = edge_plane(t.X, t.Y, i == 2 ? 0 : i + 1);
@@ -81,8 +82,7 @@ void store_triangle(const TriangleFields& t, const double w[3], Triangle& to) {
     e[3 * i + 1] = E.ay;
     e[3 * i + 2] = E.c;
   }
-  const double a = static_cast<double>((t.X[1] - t.X[0]) * (t.Y[2] - t.Y[0]) -
-                                       (t.X[2] - t.X[0]) * (t.Y[1] - t.Y[0]));
+  const auto a = static_cast<double>(area);
   const auto word = [](std::int64_t lo, std::int64_t hi) {  // lo's and hi's low 32 bits
     return static_cast<std::int64_t>((static_cast<std::uint64_t>(lo) & 0xffffffffu) |
                                      (static_cast<std::uint64_t>(hi) << 32));
@@ -145,6 +145,12 @@ class TriangleBuilder {
   TriangleBuilder(const Frame& f, std::uint32_t draw_index, const ProjectedVertex* projected)
       : f_(f), draw_index_(draw_index), draw_(f.draws[draw_index]), projected_(projected) {}
 
+  // Whether triangle t has a vertex behind the near plane: the triangles clipped (into up to
+  // two sub-triangles), the others set up whole (at most one).
+  static bool clipped(const std::array<std::uint32_t, 3>& tri, const ProjectedVertex* projected) {
+    return projected[tri[0]].behind || projected[tri[1]].behind || projected[tri[2]].behind;
+  }
+
   // Sets up triangle t: its sub-triangles (0, 1, or 2 when clipped) written to out[0..),
   // their tile boxes to box[0..) and their attributes from *attr on (advanced); returns how
   // many, and adds to `counters`.
@@ -152,7 +158,7 @@ class TriangleBuilder {
     const auto& tri = draw_.object->mesh.triangles[t];
     ++counters.triangles;
     const ProjectedVertex* pv[3] = {&projected_[tri[0]], &projected_[tri[1]], &projected_[tri[2]]};
-    if (!(pv[0]->behind || pv[1]->behind || pv[2]->behind)) {
+    if (!clipped(tri, projected_)) {
       ClipVertex in[3];
       std::int64_t X[3], Y[3];
       for (int c = 0; c < 3; ++c) {
@@ -261,7 +267,7 @@ class TriangleBuilder {
     const double w[3] = {ov[0]->w, ov[1]->w, ov[2]->w};
     out.attr = attr - f_.attributes.data();
     attr = write_attributes(t, ov, attr);
-    store_triangle(out, w, *result);
+    store_triangle(out, area > 0 ? -area : area, w, *result);
     *box = {static_cast<std::uint32_t>(x0 / kTileSize), static_cast<std::uint32_t>(y0 / kTileSize),
             static_cast<std::uint32_t>(x1 / kTileSize), static_cast<std::uint32_t>(y1 / kTileSize)};
     return 1;
@@ -401,10 +407,8 @@ void setup_triangles(Frame& frame) {
     if (!clips[c.draw]) return;
     const auto& mesh = frame.draws[c.draw].object->mesh;
     const ProjectedVertex* pv = frame.projected.data() + first_vertex[c.draw];
-    for (std::uint32_t t = c.first; t < c.first + c.count; ++t) {
-      const auto& tri = mesh.triangles[t];
-      if (pv[tri[0]].behind || pv[tri[1]].behind || pv[tri[2]].behind) ++c.slots;
-    }
+    for (std::uint32_t t = c.first; t < c.first + c.count; ++t)
+      if (TriangleBuilder::clipped(mesh.triangles[t], pv)) ++c.slots;
   });
   std::size_t slots = 0, attributes = 0;
   for (Chunk& c : chunks) {
