@@ -201,8 +201,6 @@ HWY_INLINE VF<D> Reciprocal(D d, VF<D> x) {
 #endif
 }
 
-// A power of two 2^−e with 2^e ≤ m < 2^(e+1), for m normal, positive, finite: the exponent
-// bits mirrored around the bias (exact).
 // The power of two 2^e with 2^e ≤ m < 2^(e+1), for m normal, positive, finite: m's exponent
 // bits alone (exact).
 template <class D>
@@ -211,6 +209,7 @@ HWY_INLINE VF<D> PowerOfTwo(D d, VF<D> m) {
   return hn::BitCast(d, hn::And(hn::BitCast(di, m), hn::Set(di, 0x7F800000)));
 }
 
+// Its inverse 2^−e: the exponent bits mirrored around the bias (exact).
 template <class D>
 HWY_INLINE VF<D> InversePowerOfTwo(D d, VF<D> m) {
   const hn::RebindToSigned<D> di;
