@@ -348,7 +348,8 @@ HWY_INLINE VF<D> PowOneMinusInDouble(D d, VF<D> delta, std::uint32_t k) {
 // (1 − δ)ᵏ in float (the fast mode): x = 1 − δ rounded (≤ u relative: exact for δ ≥ ½, else
 // half an ulp of x ≥ ½), then squared in float, ≤ (k − 1)u more: ≤ 0.5 + (exp((2k − 1)·u) − 1)/u
 // ulp in all (the rounding of x amplified k times, and the squarings'). x ≤ e.floor gives 0
-// (a result below 2⁻¹²⁰; exponent.hpp), so that no partial power is subnormal.
+// (a result below 2⁻¹²⁰; exponent.hpp), so that no partial power is subnormal; the same test
+// gives 0 for δ ≥ 1 (x ≤ 0 < e.floor) and for NaN, so any δ may be passed.
 template <class D>
 HWY_INLINE VF<D> PowOneMinusInFloat(D d, VF<D> delta, const detail::Exponent& e) {
   const VF<D> x = hn::Sub(hn::Set(d, 1.0f), delta);
@@ -369,15 +370,13 @@ HWY_INLINE VF<D> PowOneMinusInFloat(D d, VF<D> delta, const detail::Exponent& e)
 // amplified n times).
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, const detail::Exponent& e) {
+  if (!kAccurate && e.k != 0 && e.k < detail::kFloatSquaringLimit)
+    return PowOneMinusInFloat(d, delta, e);  // 0 for δ ≥ 1 and NaN by its floor
   const VF<D> one = hn::Set(d, 1.0f);
   const auto positive = hn::Lt(delta, one);
   // Lanes with δ ≥ 1 give 0; their argument is replaced by a harmless 0.
   const VF<D> safe = hn::IfThenElseZero(positive, delta);
-  if (e.k != 0) {
-    if (!kAccurate && e.k < detail::kFloatSquaringLimit)
-      return hn::IfThenElseZero(positive, PowOneMinusInFloat(d, safe, e));
-    return hn::IfThenElseZero(positive, PowOneMinusInDouble(d, safe, e.k));
-  }
+  if (e.k != 0) return hn::IfThenElseZero(positive, PowOneMinusInDouble(d, safe, e.k));
   const VF<D> vn = hn::Set(d, e.n);
   if constexpr (kAccurate) {
     const VF<D> l = hn::Log1p(d, hn::Neg(safe));

@@ -92,7 +92,8 @@ HWY_INLINE V3<D> CookTorranceSpecular(D d, const DrawParams& p, const V3<D>& N, 
 }
 
 // Blinn's specular factor from W, a positive multiple of the half vector (L + V, or the
-// accurate kernel's |S − P|·V + (S − P) scaled): N·H > 0 decides where it is lit.
+// accurate kernel's |S − P|·V + (S − P) scaled): N·H > 0 decides where it is lit (in the
+// fast mode, where δ = 1 − N·H, the power itself gives 0 for N·H ≤ 0 unless n = 0).
 // Accurate: BlinnSpecular takes W as it is (its length cancels; N·W has N·H's sign). Fast:
 // N·H of H = W/‖W‖ by the approximate reciprocal square root (measured: 1480 against 4880
 // times the floor on stiff_shininess_1e4 where N·H was formed as (N·W)/‖W‖, whose product
@@ -109,7 +110,7 @@ HWY_INLINE V3<D> BlinnOfHalfMultiple(D d, const DrawParams& p, const V3<D>& N, c
     NoH = Dot<D>(N, H);
     s = BlinnSpecular<false>(d, N, H, NoH, p.shininess);
   }
-  s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), s);
+  if (kAccurate || p.shininess.n == 0.0f) s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), s);
   return {s, s, s};
 }
 
