@@ -34,13 +34,22 @@ using detail::Triangle;
 // fused. At x0 the pixel is inside the triangle, so no term is much larger than the values
 // the plane takes there (a barycentric in [0, 1]). The result depends only on the pixel and
 // the span, not on the vector width, so every target computes the same depth bit for bit
-// (coverage must not depend on the target).
+// (coverage must not depend on the target). PlaneRow holds the row's part (f(x0, y) rounded,
+// and ax), formed once per row span; the lanes' offsets x + k − x0 are exact small integers
+// in float, so stepping them by N from the iota gives the same values as forming them at
+// each vector.
 template <class D>
-HWY_INLINE VF<D> PlaneAt(D d, const Plane& plane, int x, int y, int x0, VF<D> iota) {
+struct PlaneRow {
+  VF<D> ax, base;
+};
+template <class D>
+HWY_INLINE PlaneRow<D> PlaneRowAt(D d, const Plane& plane, int y, int x0) {
   const double base = plane.c + plane.ax * x0 + plane.ay * y;
-  const VF<D> offset = hn::Add(hn::Set(d, static_cast<float>(x - x0)), iota);
-  return hn::Add(hn::Mul(hn::Set(d, static_cast<float>(plane.ax)), offset),
-                 hn::Set(d, static_cast<float>(base)));
+  return {hn::Set(d, static_cast<float>(plane.ax)), hn::Set(d, static_cast<float>(base))};
+}
+template <class D>
+HWY_INLINE VF<D> PlaneAt(const PlaneRow<D>& row, VF<D> offset) {
+  return hn::Add(hn::Mul(row.ax, offset), row.base);
 }
 
 // The tile's pixel rectangle [x0, x1] × [y0, y1] and its buffers.
@@ -51,19 +60,15 @@ struct TileRect {
   }
 };
 
-// Calls body(y, x, lo, in_span_mask) for every vector of pixels of the row span [lo, hi].
+// Calls body(x, dx, in_span_mask) for every vector of pixels x, x + 1, … of the row span
+// [lo, hi], dx holding x + k − lo in lane k (PlaneAt's offsets).
 template <class D, class Body>
 HWY_INLINE void ForEachVectorOfSpan(D d, const detail::SpanRow& row, Body&& body) {
   const int N = static_cast<int>(hn::Lanes(d));
-  for (int x = row.lo; x <= row.hi; x += N)
-    body(row.y, x, row.lo, hn::FirstN(d, static_cast<std::size_t>(row.hi - x + 1)));
-}
-
-// ForEachVectorOfSpan for each of the spans [first, last).
-template <class D, class Body>
-HWY_INLINE void ForEachVectorOfSpans(D d, const detail::SpanRow* first,
-                                     const detail::SpanRow* last, Body&& body) {
-  for (; first != last; ++first) ForEachVectorOfSpan(d, *first, body);
+  const VF<D> step = hn::Set(d, static_cast<float>(N));
+  VF<D> dx = hn::Iota(d, 0.0f);
+  for (int x = row.lo; x <= row.hi; x += N, dx = hn::Add(dx, step))
+    body(x, dx, hn::FirstN(d, static_cast<std::size_t>(row.hi - x + 1)));
 }
 
 // The row spans of a triangle whose pixels in the tile [xa, xb] × [ya, yb] fit one vector
@@ -152,7 +157,6 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
   const hn::RebindToUnsigned<decltype(d)> du;
   std::fill(s.depth, s.depth + detail::kTilePixels, std::numeric_limits<float>::infinity());
   std::fill(s.id, s.id + detail::kTilePixels, 0u);
-  const auto iota = hn::Iota(d, 0.0f);
   const auto one = hn::Set(d, 1.0f);
   const auto near_plane = hn::Set(d, f.near_plane), far_plane = hn::Set(d, f.far_plane);
   s.spans.clear();
@@ -165,9 +169,11 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
     const Plane q_sum = detail::depth_plane(tri);
     s.span_start.push_back(static_cast<std::uint32_t>(s.spans.size()));
     ForEachRowSpan(tri, r, s, [&](const detail::SpanRow& row) {
-      ForEachVectorOfSpan(d, row, [&](int y, int x, int lo, auto in_span) {
+      const auto q_row = PlaneRowAt(d, q_sum, row.y, row.lo);
+      const int y = row.y;
+      ForEachVectorOfSpan(d, row, [&](int x, auto dx, auto in_span) {
         // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
-        const auto w = hn::Div(one, PlaneAt(d, q_sum, x, y, lo, iota));
+        const auto w = hn::Div(one, PlaneAt(q_row, dx));
         float* z = s.depth + r.local(x, y);
         const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
                                hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
@@ -215,7 +221,6 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
   const hn::RebindToUnsigned<D> du;
   const hn::RebindToSigned<D> di;
   const std::size_t N = hn::Lanes(d);
-  const auto iota = hn::Iota(d, 0.0f);
   const auto iota_i = hn::Iota(di, 0);
   std::uint32_t queued_draw = 0;
   std::size_t entry = 0;  // the bin entry: its spans are the visibility pass's
@@ -239,69 +244,75 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
     Plane screen[3];
     if (affine)
       for (int i = 0; i < 3; ++i) screen[i] = detail::screen_barycentric(tri, i);
-    ForEachVectorOfSpans(d, s.spans.data() + first_span, s.spans.data() + last_span,
-                         [&](int y, int x, int lo, auto in_span) {
-      const std::size_t pixel = r.local(x, y);
-      const auto m = hn::And(in_span,
-                             hn::RebindMask(d, hn::Eq(hn::LoadU(du, s.id + pixel), id)));
-      if (hn::AllFalse(d, m)) return;
-      // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
-      VF<D> b[3];
-      if (affine) {
-        for (int i = 0; i < 3; ++i) b[i] = PlaneAt(d, screen[i], x, y, lo, iota);
-      } else {
-        // w = 1/q_sum as the visibility pass formed it (the same PlaneAt and division, so
-        // the same bits) is the depth the pixels this triangle won hold.
-        PerspectiveWeightsFromDepth(PlaneAt(d, tri.q[0], x, y, lo, iota),
-                                    PlaneAt(d, tri.q[1], x, y, lo, iota),
-                                    PlaneAt(d, tri.q[2], x, y, lo, iota),
-                                    hn::LoadU(d, s.depth + pixel), b);
+    for (std::uint32_t span = first_span; span != last_span; ++span) {
+      const detail::SpanRow& row = s.spans[span];
+      const int y = row.y;
+      PlaneRow<D> q_row[3], screen_row[3];
+      for (int i = 0; i < 3; ++i) {
+        if (affine) screen_row[i] = PlaneRowAt(d, screen[i], y, row.lo);
+        else q_row[i] = PlaneRowAt(d, tri.q[i], y, row.lo);
       }
-      auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
-        return BarycentricLerp<D>(b[0], b[1], b[2], hn::Set(d, v[0]), hn::Set(d, v[stride]),
-                                  hn::Set(d, v[2 * stride]));
-      };
-      switch (draw.shading) {
-        case model::Shading::flat:
-          for (int c = 0; c < 3; ++c) hn::BlendedStore(hn::Set(d, a[c]), m, d, s.rgb[c] + pixel);
-          return;
-        case model::Shading::gouraud:
-          for (int c = 0; c < 3; ++c) hn::BlendedStore(lerp(a + c, 3), m, d, s.rgb[c] + pixel);
-          return;
-        case model::Shading::phong: {
-          // The point as the anchor fl(P0) plus the offset (P0 − fl(P0)) + b1·e1 + b2·e2
-          // (frame.hpp); the normal by lerp.
-          // Queued by compressing in registers and storing whole vectors (the queue has a
-          // vector of padding), not compressed when every lane won; the anchor is the same
-          // in every lane.
-          const bool all = hn::AllTrue(d, m);
-          auto queue = [&](VF<D> v, float* to) {
-            hn::StoreU(all ? v : hn::Compress(v, m), d, to + s.queued);
-          };
-          for (int k = 0; k < 3; ++k) {
-            const VF<D> offset = hn::MulAdd(b[1], hn::Set(d, a[3 + k]),
-                                            hn::MulAdd(b[2], hn::Set(d, a[6 + k]),
-                                                       hn::Set(d, a[18 + k])));
-            hn::StoreU(hn::Set(d, a[k]), d, s.queue_in[k] + s.queued);
-            queue(offset, s.queue_in[6 + k]);
-            queue(one_normal ? hn::Set(d, a[9 + k]) : lerp(a + 9 + k, 3), s.queue_in[3 + k]);
-          }
-          // Where every pixel of the span's vector won, the lanes are consecutive pixels
-          // from `pixel` on (a run); otherwise their pixels are queued too.
-          const std::size_t count = hn::CountTrue(d, m);
-          const bool run = count == hn::CountTrue(d, in_span);
-          s.run[s.runs++] = {static_cast<std::uint32_t>(s.queued), static_cast<std::uint32_t>(count),
-                             run ? static_cast<std::int32_t>(pixel) : -1};
-          if (!run) {
-            const auto pixels = hn::Add(iota_i, hn::Set(di, static_cast<std::int32_t>(pixel)));
-            hn::StoreU(hn::Compress(pixels, hn::RebindMask(di, m)), di, s.queue_pixel + s.queued);
-          }
-          s.queued += count;
-          if (s.queued + N > detail::kQueueSize) FlushQueue(draw, s);
-          return;
+      ForEachVectorOfSpan(d, row, [&](int x, VF<D> dx, auto in_span) {
+        const std::size_t pixel = r.local(x, y);
+        const auto m = hn::And(in_span,
+                               hn::RebindMask(d, hn::Eq(hn::LoadU(du, s.id + pixel), id)));
+        if (hn::AllFalse(d, m)) return;
+        // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
+        VF<D> b[3];
+        if (affine) {
+          for (int i = 0; i < 3; ++i) b[i] = PlaneAt(screen_row[i], dx);
+        } else {
+          // w = 1/q_sum as the visibility pass formed it (the same PlaneAt and division, so
+          // the same bits) is the depth the pixels this triangle won hold.
+          PerspectiveWeightsFromDepth(PlaneAt(q_row[0], dx), PlaneAt(q_row[1], dx),
+                                      PlaneAt(q_row[2], dx), hn::LoadU(d, s.depth + pixel), b);
         }
-      }
-    });
+        auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
+          return BarycentricLerp<D>(b[0], b[1], b[2], hn::Set(d, v[0]), hn::Set(d, v[stride]),
+                                    hn::Set(d, v[2 * stride]));
+        };
+        switch (draw.shading) {
+          case model::Shading::flat:
+            for (int c = 0; c < 3; ++c) hn::BlendedStore(hn::Set(d, a[c]), m, d, s.rgb[c] + pixel);
+            return;
+          case model::Shading::gouraud:
+            for (int c = 0; c < 3; ++c) hn::BlendedStore(lerp(a + c, 3), m, d, s.rgb[c] + pixel);
+            return;
+          case model::Shading::phong: {
+            // The point as the anchor fl(P0) plus the offset (P0 − fl(P0)) + b1·e1 + b2·e2
+            // (frame.hpp); the normal by lerp.
+            // Queued by compressing in registers and storing whole vectors (the queue has a
+            // vector of padding), not compressed when every lane won; the anchor is the same
+            // in every lane.
+            const bool all = hn::AllTrue(d, m);
+            auto queue = [&](VF<D> v, float* to) {
+              hn::StoreU(all ? v : hn::Compress(v, m), d, to + s.queued);
+            };
+            for (int k = 0; k < 3; ++k) {
+              const VF<D> offset = hn::MulAdd(b[1], hn::Set(d, a[3 + k]),
+                                              hn::MulAdd(b[2], hn::Set(d, a[6 + k]),
+                                                         hn::Set(d, a[18 + k])));
+              hn::StoreU(hn::Set(d, a[k]), d, s.queue_in[k] + s.queued);
+              queue(offset, s.queue_in[6 + k]);
+              queue(one_normal ? hn::Set(d, a[9 + k]) : lerp(a + 9 + k, 3), s.queue_in[3 + k]);
+            }
+            // Where every pixel of the span's vector won, the lanes are consecutive pixels
+            // from `pixel` on (a run); otherwise their pixels are queued too.
+            const std::size_t count = hn::CountTrue(d, m);
+            const bool run = count == hn::CountTrue(d, in_span);
+            s.run[s.runs++] = {static_cast<std::uint32_t>(s.queued), static_cast<std::uint32_t>(count),
+                               run ? static_cast<std::int32_t>(pixel) : -1};
+            if (!run) {
+              const auto pixels = hn::Add(iota_i, hn::Set(di, static_cast<std::int32_t>(pixel)));
+              hn::StoreU(hn::Compress(pixels, hn::RebindMask(di, m)), di, s.queue_pixel + s.queued);
+            }
+            s.queued += count;
+            if (s.queued + N > detail::kQueueSize) FlushQueue(draw, s);
+            return;
+          }
+        }
+      });
+    }
   }
   if (s.queued > 0) FlushQueue(f.draws[queued_draw], s);
 }
