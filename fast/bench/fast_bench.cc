@@ -36,12 +36,12 @@ using detail::Backend;
 // W = |S − P|·V + (S − P) 6, N·W 5; δ = |ℓN − W|²/(2‖W‖²) 19; the power 10 (compare and two
 // selects, 1 − δ, six products in double); N·H > 0 and N·L > 0 with their selects 4; the
 // specular terms 6 and the sum 6.
-// Fast 97: S − P 9; its normalisation with the length 17; attenuation 11; N·L 5; Lambert and
-// the terms 7; L + V 3, H = (L + V)/‖L + V‖ 16, N·H 5; δ 1; the power 9 (the floor's compare
+// Fast 95: S − P 9; its normalisation with the length 17; attenuation 11; N·L 5; Lambert and
+// the terms 7; L + V 3, H = (L + V)/‖L + V‖ 14 (no guard for L + V = 0), N·H 5; δ 1; the power 9 (the floor's compare
 // and select, which also zero N·H ≤ 0, 1 − δ, six products in float); N·L > 0 with its select
 // 2; the terms 6 and the sum 6.
 constexpr double kBlinnFlopsAccurate = 164;
-constexpr double kBlinnFlopsFast = 97;
+constexpr double kBlinnFlopsFast = 95;
 
 // This thread's CPU time in seconds: the peak is then measured like the kernel's rate (CPU
 // time), not shortened by whatever else the machine is running.

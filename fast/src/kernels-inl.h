@@ -271,6 +271,14 @@ HWY_INLINE V3<D> Normalize(D d, const V3<D>& v, VF<D>* length = nullptr) {
   }
 }
 
+// Normalize<fast> without its guard for v = 0: v·ReciprocalSqrt<fast>(v·v), ≤ 4 ulp for
+// 2⁻⁶³ < |v| < 2⁶³; v = 0 gives NaN (the estimate's ∞ times 0 in the Newton step, or 0·∞
+// where the scalar target divides).
+template <class D>
+HWY_INLINE V3<D> NormalizeNonzero(D d, const V3<D>& v) {
+  return Scale3<D>(ReciprocalSqrt<false>(d, Dot<D>(v, v)), v);
+}
+
 // The cosine of the angle between a and b, a·b/(|a||b|), from the vectors as given rather
 // than from their rounded unit vectors (whose per-component errors of ~1 ulp of 1 would be
 // an absolute error of ~1 ulp of 1 in a cosine near 0: the grazing light). Each vector is

@@ -105,7 +105,9 @@ HWY_INLINE V3<D> BlinnOfHalfMultiple(D d, const DrawParams& p, const V3<D>& N, c
     NoH = Dot<D>(N, W);
     s = BlinnSpecular<true>(d, N, W, NoH, p.shininess);
   } else {
-    V3<D> H = Normalize<false>(d, W);
+    // Unguarded: where W = 0, H and so N·H and δ are NaN, and the power and the n = 0 mask
+    // below give 0, as they do for the guarded H = 0 (δ = 1).
+    V3<D> H = NormalizeNonzero(d, W);
     if (SHADEPROOF_FAULT(kHalfwayUnnormalised)) H = W;  // H = L + V
     NoH = Dot<D>(N, H);
     s = BlinnSpecular<false>(d, N, H, NoH, p.shininess);
@@ -314,11 +316,10 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     // that the render counts it among its non-finite pixels instead of showing a colour that
     // looks valid: max(N·L, 0) would turn the NaN cosine into 0 and leave E + Ka⊗Ia. x·0 is
     // NaN exactly when x is not finite.
-    const VF<D> probe = hn::Add(hn::Add(hn::Add(hn::Mul(Nraw.x, zero), hn::Mul(Nraw.y, zero)),
-                                        hn::Add(hn::Mul(Nraw.z, zero), hn::Mul(A.x, zero))),
-                                hn::Add(hn::Add(hn::Mul(A.y, zero), hn::Mul(A.z, zero)),
-                                        hn::Add(hn::Add(O.x, O.y), O.z)));
-    const auto invalid = hn::IsNaN(hn::Mul(probe, zero));
+    auto probe = [&](const V3<D>& v) {  // 0, or NaN where a component is not finite
+      return hn::MulAdd(v.x, zero, hn::MulAdd(v.y, zero, hn::Mul(v.z, zero)));
+    };
+    const auto invalid = hn::IsNaN(hn::Add(hn::Add(probe(Nraw), probe(A)), probe(O)));
     const VF<D> nan = hn::Set(d, std::numeric_limits<float>::quiet_NaN());
     hn::StoreU(hn::IfThenElse(invalid, nan, I.x), d, out[0] + i);
     hn::StoreU(hn::IfThenElse(invalid, nan, I.y), d, out[1] + i);
