@@ -398,6 +398,19 @@ HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, const detail::Exponent& e) {
   }
 }
 
+// PowOneMinusInFloat of M vectors at once (the fast mode's integer n < kFloatSquaringLimit):
+// the same operations lane for lane, so the same bits, with the M chains of squarings
+// interleaved in one loop over k's bits (the shading kernel raises several lights' δ of a
+// vector of points together, so that their serial products overlap).
+template <std::size_t M, class D>
+HWY_INLINE void PowOneMinusInFloatOfEach(D d, VF<D> (&delta)[M], const detail::Exponent& e) {
+  for (VF<D>& v : delta) {
+    const VF<D> x = hn::Sub(hn::Set(d, 1.0f), v);
+    v = hn::IfThenElseZero(hn::Gt(x, hn::Set(d, e.floor)), x);
+  }
+  PowBySquaring(delta, e.k);
+}
+
 // Phong's specular factor max(R·V, 0)ⁿ. Accurate: from δ = 1 − R·V = |R − V|²/2 (exact
 // identity for unit R, V; no cancellation near the highlight, where a 1-ulp error in R·V
 // becomes ~n ulp); fast: from R·V. n = 0 gives 1 (0⁰ = 1). R, V unit (to 2⁻²² as floats),
@@ -406,16 +419,18 @@ HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, const detail::Exponent& e) {
 // identity is exact only for exactly unit vectors: float ones carry ~n ulp here as well);
 // fast: Δδ ≤ 6u‖R‖‖V‖ + u. As x → 0 (δ → 1) both grow as 1/x: 1 − δ cancels.
 template <bool kAccurate, class D>
-HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, const detail::Exponent& n) {
-  if (n.n == 0.0f) return hn::Set(d, 1.0f);
-  VF<D> delta;
+HWY_INLINE VF<D> PhongDelta(D d, const V3<D>& R, const V3<D>& V) {
   if constexpr (kAccurate) {
     const V3<D> diff = Sub3<D>(R, V);
-    delta = hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff));
+    return hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff));
   } else {
-    delta = hn::Sub(hn::Set(d, 1.0f), Dot<D>(R, V));
+    return hn::Sub(hn::Set(d, 1.0f), Dot<D>(R, V));
   }
-  return PowOneMinus<kAccurate>(d, delta, n);
+}
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, const detail::Exponent& n) {
+  if (n.n == 0.0f) return hn::Set(d, 1.0f);
+  return PowOneMinus<kAccurate>(d, PhongDelta<kAccurate>(d, R, V), n);
 }
 
 // Blinn's specular factor max(N·H, 0)ⁿ, N unit. Accurate: H may be any positive multiple W of
@@ -426,20 +441,22 @@ HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, const detail
 // 3u, the division 0.5u), with no term from W's length; x = N·Ŵ in the bound of PhongSpecular.
 // Fast: δ = 1 − N·H from the given NoH (H unit). n = 0 gives 1.
 template <bool kAccurate, class D>
-HWY_INLINE VF<D> BlinnSpecular(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH,
-                                const detail::Exponent& n) {
-  if (n.n == 0.0f) return hn::Set(d, 1.0f);
-  VF<D> delta;
+HWY_INLINE VF<D> BlinnDelta(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH) {
   if constexpr (kAccurate) {
     const VF<D> len2 = Dot<D>(H, H);
     const VF<D> len = hn::Sqrt(len2);
     const V3<D> diff = {hn::MulSub(len, N.x, H.x), hn::MulSub(len, N.y, H.y),
                         hn::MulSub(len, N.z, H.z)};
-    delta = hn::Div(hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff)), len2);
+    return hn::Div(hn::Mul(hn::Set(d, 0.5f), Dot<D>(diff, diff)), len2);
   } else {
-    delta = hn::Sub(hn::Set(d, 1.0f), NoH);
+    return hn::Sub(hn::Set(d, 1.0f), NoH);
   }
-  return PowOneMinus<kAccurate>(d, delta, n);
+}
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> BlinnSpecular(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH,
+                                const detail::Exponent& n) {
+  if (n.n == 0.0f) return hn::Set(d, 1.0f);
+  return PowOneMinus<kAccurate>(d, BlinnDelta<kAccurate>(d, N, H, NoH), n);
 }
 
 // sin²α = 1 − (N·H)². Accurate: |N × H|² (Lagrange's identity; no cancellation as α → 0),

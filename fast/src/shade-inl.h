@@ -99,21 +99,37 @@ HWY_INLINE V3<D> CookTorranceSpecular(D d, const DrawParams& p, const V3<D>& N, 
 // times the floor on stiff_shininess_1e4 where N·H was formed as (N·W)/‖W‖, whose product
 // rounds once more after the cancellation-prone dot).
 template <bool kAccurate, class D>
-HWY_INLINE V3<D> BlinnOfHalfMultiple(D d, const DrawParams& p, const V3<D>& N, const V3<D>& W) {
-  VF<D> NoH, s;
+HWY_INLINE VF<D> BlinnDeltaOfHalfMultiple(D d, const V3<D>& N, const V3<D>& W, VF<D>* NoH) {
   if constexpr (kAccurate) {
-    NoH = Dot<D>(N, W);
-    s = BlinnSpecular<true>(d, N, W, NoH, p.shininess);
+    *NoH = Dot<D>(N, W);
+    return BlinnDelta<true>(d, N, W, *NoH);
   } else {
     // Unguarded: where W = 0, H and so N·H and δ are NaN, and the power and the n = 0 mask
     // below give 0, as they do for the guarded H = 0 (δ = 1).
     V3<D> H = NormalizeNonzero(d, W);
     if (SHADEPROOF_FAULT(kHalfwayUnnormalised)) H = W;  // H = L + V
-    NoH = Dot<D>(N, H);
-    s = BlinnSpecular<false>(d, N, H, NoH, p.shininess);
+    *NoH = Dot<D>(N, H);
+    return BlinnDelta<false>(d, N, H, *NoH);
   }
+}
+template <bool kAccurate, class D>
+HWY_INLINE V3<D> BlinnOfHalfMultiple(D d, const DrawParams& p, const V3<D>& N, const V3<D>& W) {
+  VF<D> NoH;
+  const VF<D> delta = BlinnDeltaOfHalfMultiple<kAccurate>(d, N, W, &NoH);
+  VF<D> s = p.shininess.n == 0.0f ? hn::Set(d, 1.0f) : PowOneMinus<kAccurate>(d, delta, p.shininess);
   if (kAccurate || p.shininess.n == 0.0f) s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), s);
   return {s, s, s};
+}
+
+// Phong's δ (PhongDelta) of the light's mirror direction R = 2(N·L)N − L.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> PhongDeltaOfLight(D d, const V3<D>& N, const V3<D>& L, const V3<D>& V, VF<D> NoL) {
+  V3<D> R = {hn::MulSub(hn::Add(NoL, NoL), N.x, L.x),
+             hn::MulSub(hn::Add(NoL, NoL), N.y, L.y),
+             hn::MulSub(hn::Add(NoL, NoL), N.z, L.z)};  // R = 2(N·L)N − L
+  if (SHADEPROOF_FAULT(kReflectSign))  // R = 2(N·L)N + L
+    R = Add3<D>(Scale3<D>(hn::Add(NoL, NoL), N), L);
+  return PhongDelta<kAccurate>(d, R, V);
 }
 
 // The specular factor of one light at the lanes' points (zero where N·L ≤ 0 is applied by
@@ -122,12 +138,10 @@ template <SpecKind kSpec, bool kAccurate, class D>
 HWY_INLINE V3<D> Specular(D d, const DrawParams& p, const V3<D>& N, const V3<D>& L,
                           const V3<D>& V, VF<D> NoL, VF<D> NoV) {
   if constexpr (kSpec == SpecKind::phong) {
-    V3<D> R = {hn::MulSub(hn::Add(NoL, NoL), N.x, L.x),
-               hn::MulSub(hn::Add(NoL, NoL), N.y, L.y),
-               hn::MulSub(hn::Add(NoL, NoL), N.z, L.z)};  // R = 2(N·L)N − L
-    if (SHADEPROOF_FAULT(kReflectSign))  // R = 2(N·L)N + L
-      R = Add3<D>(Scale3<D>(hn::Add(NoL, NoL), N), L);
-    const VF<D> s = PhongSpecular<kAccurate>(d, R, V, p.shininess);
+    const VF<D> s = p.shininess.n == 0.0f
+                        ? hn::Set(d, 1.0f)
+                        : PowOneMinus<kAccurate>(d, PhongDeltaOfLight<kAccurate>(d, N, L, V, NoL),
+                                                 p.shininess);
     return {s, s, s};
   } else if constexpr (kSpec == SpecKind::blinn) {
     return BlinnOfHalfMultiple<kAccurate>(d, p, N, Add3<D>(L, V));
@@ -164,6 +178,14 @@ HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, cons
   }
   return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
 }
+
+// A lambda the compiler must inline (the kernel's per-light parts, called from two loops).
+#ifndef SHADEPROOF_INLINE_LAMBDA
+#define SHADEPROOF_INLINE_LAMBDA __attribute__((always_inline))
+#endif
+
+// The lights whose specular powers the kernel raises together (PowOneMinusInFloatOfEach).
+inline constexpr std::size_t kPowerGroup = 4;
 
 // Shades n points (n a multiple of the vector length): in = {Ax, Ay, Az, Nx, Ny, Nz, Ox, Oy,
 // Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
@@ -222,10 +244,13 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     // vector unnormalised): its cosine and |S − P| come from S − P prepared once (Ls).
     constexpr bool kUnitL = !kAccurate || kGeneric ||
                             (kSpec != SpecKind::none && kSpec != SpecKind::blinn);
-    for (const DrawLight& light : p.lights) {
-      V3<D> L, to_light_lo = {zero, zero, zero};
-      ScaledVector<D> Ls;  // accurate: S − P (or the direction) prepared for its cosine
-      VF<D> att = hn::Set(d, 1.0f);
+    // One light up to its specular factor: the attenuation, the ambient and diffuse terms,
+    // N·L, and L or S − P (prepared) as the specular needs them.
+    // Ls: accurate, S − P (or the direction) prepared for its cosine.
+    auto light_terms = [&](const DrawLight& light, V3<D>& L, ScaledVector<D>& Ls, VF<D>& att,
+                           VF<D>& NoL, V3<D>& term) SHADEPROOF_INLINE_LAMBDA {
+      V3<D> to_light_lo = {zero, zero, zero};
+      att = hn::Set(d, 1.0f);
       if (light.directional) {
         L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
              hn::Set(d, light.position[2])};
@@ -267,24 +292,17 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
             att = Attenuation<kAccurate>(d, dist, light.k0, light.k2, light.k1, light.att_max);
         }
       }
-      VF<D> NoL;
       if constexpr (kAccurate) NoL = CosineBetween(d, Ns, Ls, &to_light_lo);
       else NoL = Dot<D>(Nrm, L);
       const VF<D> diffuse = SHADEPROOF_FAULT(kNdotLUnclamped) ? NoL : Lambert(d, NoL);
-      V3<D> term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
-                    hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
-                    hn::MulAdd(hn::Set(d, light.diffuse[2]), diffuse, hn::Set(d, light.ambient[2]))};
+      term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
+              hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
+              hn::MulAdd(hn::Set(d, light.diffuse[2]), diffuse, hn::Set(d, light.ambient[2]))};
+    };
+    // The light's specular factor s added (zero where N·L ≤ 0), then the light's sum to I.
+    auto add_light = [&](const DrawLight& light, V3<D> term, VF<D> att, VF<D> NoL,
+                         V3<D> s) SHADEPROOF_INLINE_LAMBDA {
       if constexpr (kGeneric || kSpec != SpecKind::none) {
-        V3<D> s;
-        if constexpr (kGeneric) {
-          s = SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV);
-        } else if constexpr (!kUnitL) {  // accurate Blinn: W = |S − P|·V + (S − P), scaled
-          s = BlinnOfHalfMultiple<true>(d, p, Nrm, V3<D>{hn::MulAdd(Ls.length, V.x, Ls.w.x),
-                                                         hn::MulAdd(Ls.length, V.y, Ls.w.y),
-                                                         hn::MulAdd(Ls.length, V.z, Ls.w.z)});
-        } else {
-          s = Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
-        }
         if (SHADEPROOF_FAULT(kSpecularDropped)) s = {zero, zero, zero};
         auto lit = hn::Gt(NoL, zero);  // spec = 0 where N·L ≤ 0
         if (SHADEPROOF_FAULT(kSpecularBehindLight)) lit = hn::Eq(NoL, NoL);  // every lane
@@ -296,6 +314,51 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         I = Scale3<D>(att, I);  // f_att·(E + Ka⊗Ia): the global ambient inside the sum
       I = {hn::MulAdd(att, term.x, I.x), hn::MulAdd(att, term.y, I.y),
            hn::MulAdd(att, term.z, I.z)};
+    };
+    // Fast Phong and Blinn with an exponent squared in float: whole groups of kPowerGroup
+    // lights with their δ raised together (PowOneMinusInFloatOfEach: the same bits as one by
+    // one, the lights' serial products overlapped), then the rest one by one; the sums added
+    // in the lights' order. (The accurate kernels, in double, measured no faster so.)
+    std::size_t done = 0;
+    if constexpr (!kAccurate && !kGeneric && (kSpec == SpecKind::phong || kSpec == SpecKind::blinn)) {
+      if (p.shininess.k != 0 && p.shininess.k < detail::kFloatSquaringLimit) {
+        for (; done + kPowerGroup <= p.lights.size(); done += kPowerGroup) {
+          VF<D> att[kPowerGroup], NoL[kPowerGroup], delta[kPowerGroup];
+          V3<D> term[kPowerGroup];
+          for (std::size_t j = 0; j < kPowerGroup; ++j) {
+            V3<D> L;
+            ScaledVector<D> Ls;
+            light_terms(p.lights[done + j], L, Ls, att[j], NoL[j], term[j]);
+            VF<D> NoH;
+            if constexpr (kSpec == SpecKind::phong)
+              delta[j] = PhongDeltaOfLight<false>(d, Nrm, L, V, NoL[j]);
+            else
+              delta[j] = BlinnDeltaOfHalfMultiple<false>(d, Nrm, Add3<D>(L, V), &NoH);
+          }
+          PowOneMinusInFloatOfEach(d, delta, p.shininess);
+          for (std::size_t j = 0; j < kPowerGroup; ++j)
+            add_light(p.lights[done + j], term[j], att[j], NoL[j], {delta[j], delta[j], delta[j]});
+        }
+      }
+    }
+    for (std::size_t k = done; k < p.lights.size(); ++k) {
+      const DrawLight& light = p.lights[k];
+      V3<D> L, term;
+      ScaledVector<D> Ls;
+      VF<D> att, NoL;
+      light_terms(light, L, Ls, att, NoL, term);
+      V3<D> s = {zero, zero, zero};
+      if constexpr (kGeneric) {
+        s = SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+      } else if constexpr (kSpec != SpecKind::none && !kUnitL) {
+        // accurate Blinn: W = |S − P|·V + (S − P), scaled
+        s = BlinnOfHalfMultiple<true>(d, p, Nrm, V3<D>{hn::MulAdd(Ls.length, V.x, Ls.w.x),
+                                                       hn::MulAdd(Ls.length, V.y, Ls.w.y),
+                                                       hn::MulAdd(Ls.length, V.z, Ls.w.z)});
+      } else if constexpr (kSpec != SpecKind::none) {
+        s = Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
+      }
+      add_light(light, term, att, NoL, s);
     }
     if constexpr (kGeneric || kEnvironment) {
       if (p.sky.present && p.reflect > 0) {

@@ -82,6 +82,12 @@ void EvaluateMode(hooks::Formula f, std::size_t n, const float* const* in, float
         put3(Normalize<kA>(d, Select3<D>(same, n0, sum)));
         break;
       }
+      case Formula::pow_one_minus_of_four: {
+        VF<D> x[4] = {at(0), at(1), at(2), at(3)};
+        PowOneMinusInFloatOfEach(d, x, n_);
+        for (int k = 0; k < 4; ++k) put(k, x[k]);
+        break;
+      }
     }
   }
 }
@@ -132,6 +138,7 @@ const std::vector<FormulaInfo>& formulas() {
       {Formula::barycentric_lerp, "barycentric_lerp", 6, 1, 0, -1, -1},
       {Formula::perspective_weights, "perspective_weights", 4, 3, 0, 1.5, 1.5},
       {Formula::phong_normal, "phong_normal", 12, 3, 0, -1, -1},
+      {Formula::pow_one_minus_of_four, "pow_one_minus_of_four", 4, 4, 1, -1, -1},
   };
   return table;
 }
