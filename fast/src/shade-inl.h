@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
@@ -184,7 +185,9 @@ HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, cons
 #define SHADEPROOF_INLINE_LAMBDA __attribute__((always_inline))
 #endif
 
-// The lights whose specular powers the kernel raises together (PowOneMinusInFloatOfEach).
+// The lights whose specular powers the kernel raises together (PowOneMinusInFloatOfEach):
+// groups of 8, then of 4 (measured, 8 lights: groups of 8 are 4–9% faster than of 4, which
+// are 12% faster than one by one; groups of 2 slower than of 4).
 inline constexpr std::size_t kPowerGroup = 4;
 
 // Shades n points (n a multiple of the vector length): in = {Ax, Ay, Az, Nx, Ny, Nz, Ox, Oy,
@@ -315,30 +318,37 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
       I = {hn::MulAdd(att, term.x, I.x), hn::MulAdd(att, term.y, I.y),
            hn::MulAdd(att, term.z, I.z)};
     };
-    // Fast Phong and Blinn with an exponent squared in float: whole groups of kPowerGroup
-    // lights with their δ raised together (PowOneMinusInFloatOfEach: the same bits as one by
-    // one, the lights' serial products overlapped), then the rest one by one; the sums added
-    // in the lights' order. (The accurate kernels, in double, measured no faster so.)
+    // Fast Phong and Blinn with an exponent squared in float: whole groups of 2·kPowerGroup,
+    // then of kPowerGroup lights with their δ raised together (PowOneMinusInFloatOfEach: the
+    // same bits as one by one, the lights' serial products overlapped), then the rest one by
+    // one; the sums added in the lights' order. (The accurate kernels, in double, measured no
+    // faster so.)
     std::size_t done = 0;
     if constexpr (!kAccurate && !kGeneric && (kSpec == SpecKind::phong || kSpec == SpecKind::blinn)) {
       if (p.shininess.k != 0 && p.shininess.k < detail::kFloatSquaringLimit) {
-        for (; done + kPowerGroup <= p.lights.size(); done += kPowerGroup) {
-          VF<D> att[kPowerGroup], NoL[kPowerGroup], delta[kPowerGroup];
-          V3<D> term[kPowerGroup];
-          for (std::size_t j = 0; j < kPowerGroup; ++j) {
-            V3<D> L;
-            ScaledVector<D> Ls;
-            light_terms(p.lights[done + j], L, Ls, att[j], NoL[j], term[j]);
-            VF<D> NoH;
-            if constexpr (kSpec == SpecKind::phong)
-              delta[j] = PhongDeltaOfLight<false>(d, Nrm, L, V, NoL[j]);
-            else
-              delta[j] = BlinnDeltaOfHalfMultiple<false>(d, Nrm, Add3<D>(L, V), &NoH);
+        // Whole groups of `group` lights from `done` on.
+        auto raise_groups = [&](auto group) SHADEPROOF_INLINE_LAMBDA {
+          constexpr std::size_t G = decltype(group)::value;
+          for (; done + G <= p.lights.size(); done += G) {
+            VF<D> att[G], NoL[G], delta[G];
+            V3<D> term[G];
+            for (std::size_t j = 0; j < G; ++j) {
+              V3<D> L;
+              ScaledVector<D> Ls;
+              light_terms(p.lights[done + j], L, Ls, att[j], NoL[j], term[j]);
+              VF<D> NoH;
+              if constexpr (kSpec == SpecKind::phong)
+                delta[j] = PhongDeltaOfLight<false>(d, Nrm, L, V, NoL[j]);
+              else
+                delta[j] = BlinnDeltaOfHalfMultiple<false>(d, Nrm, Add3<D>(L, V), &NoH);
+            }
+            PowOneMinusInFloatOfEach(d, delta, p.shininess);
+            for (std::size_t j = 0; j < G; ++j)
+              add_light(p.lights[done + j], term[j], att[j], NoL[j], {delta[j], delta[j], delta[j]});
           }
-          PowOneMinusInFloatOfEach(d, delta, p.shininess);
-          for (std::size_t j = 0; j < kPowerGroup; ++j)
-            add_light(p.lights[done + j], term[j], att[j], NoL[j], {delta[j], delta[j], delta[j]});
-        }
+        };
+        raise_groups(std::integral_constant<std::size_t, 2 * kPowerGroup>());
+        raise_groups(std::integral_constant<std::size_t, kPowerGroup>());
       }
     }
     for (std::size_t k = done; k < p.lights.size(); ++k) {
