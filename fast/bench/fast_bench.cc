@@ -37,9 +37,9 @@ using detail::Backend;
 // selects, 1 − δ, six products in double); N·H > 0 and N·L > 0 with their selects 4; the
 // specular terms 6 and the sum 6.
 // Fast 95: S − P 9; its normalisation with the length 17; attenuation 11; N·L 5; Lambert and
-// the terms 7; L + V 3, H = (L + V)/‖L + V‖ 14 (no guard for L + V = 0), N·H 5; δ 1; the power 9 (the floor's compare
-// and select, which also zero N·H ≤ 0, 1 − δ, six products in float); N·L > 0 with its select
-// 2; the terms 6 and the sum 6.
+// the terms 7; L + V 3, H = (L + V)/‖L + V‖ 14 (no guard for L + V = 0), N·H 5; δ 1; the
+// power 9 (the floor's compare and select, which also zero N·H ≤ 0, 1 − δ, six products in
+// float); N·L > 0 with its select 2; the terms 6 and the sum 6.
 constexpr double kBlinnFlopsAccurate = 164;
 constexpr double kBlinnFlopsFast = 95;
 

@@ -358,12 +358,23 @@ HWY_INLINE VF<D> PowOneMinusInDouble(D d, VF<D> delta, std::uint32_t k) {
 // ulp in all (the rounding of x amplified k times, and the squarings'). x ≤ e.floor gives 0
 // (a result below 2⁻¹²⁰; exponent.hpp), so that no partial power is subnormal; the same test
 // gives 0 for δ ≥ 1 (x ≤ 0 < e.floor) and for NaN, so any δ may be passed.
+// PowOneMinusInFloatOfEach raises M vectors at once: the same operations lane for lane, so the
+// same bits, with the M chains of squarings interleaved in one loop over k's bits (the shading
+// kernel raises several lights' δ of a vector of points together, so that their serial
+// products overlap).
+template <std::size_t M, class D>
+HWY_INLINE void PowOneMinusInFloatOfEach(D d, VF<D> (&delta)[M], const detail::Exponent& e) {
+  for (VF<D>& v : delta) {
+    const VF<D> x = hn::Sub(hn::Set(d, 1.0f), v);
+    v = hn::IfThenElseZero(hn::Gt(x, hn::Set(d, e.floor)), x);
+  }
+  PowBySquaring(delta, e.k);
+}
 template <class D>
 HWY_INLINE VF<D> PowOneMinusInFloat(D d, VF<D> delta, const detail::Exponent& e) {
-  const VF<D> x = hn::Sub(hn::Set(d, 1.0f), delta);
-  VF<D> p[1] = {hn::IfThenElseZero(hn::Gt(x, hn::Set(d, e.floor)), x)};
-  PowBySquaring(p, e.k);
-  return p[0];
+  VF<D> x[1] = {delta};
+  PowOneMinusInFloatOfEach(d, x, e);
+  return x[0];
 }
 
 // (1 − δ)ⁿ for δ in [0, 1], n > 0 (a specular power written around 1, where it is
@@ -398,17 +409,10 @@ HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, const detail::Exponent& e) {
   }
 }
 
-// PowOneMinusInFloat of M vectors at once (the fast mode's integer n < kFloatSquaringLimit):
-// the same operations lane for lane, so the same bits, with the M chains of squarings
-// interleaved in one loop over k's bits (the shading kernel raises several lights' δ of a
-// vector of points together, so that their serial products overlap).
-template <std::size_t M, class D>
-HWY_INLINE void PowOneMinusInFloatOfEach(D d, VF<D> (&delta)[M], const detail::Exponent& e) {
-  for (VF<D>& v : delta) {
-    const VF<D> x = hn::Sub(hn::Set(d, 1.0f), v);
-    v = hn::IfThenElseZero(hn::Gt(x, hn::Set(d, e.floor)), x);
-  }
-  PowBySquaring(delta, e.k);
+// A specular factor (1 − δ)ⁿ: 1 for n = 0 (0⁰ = 1, whatever δ), else PowOneMinus.
+template <bool kAccurate, class D>
+HWY_INLINE VF<D> SpecularPower(D d, VF<D> delta, const detail::Exponent& n) {
+  return n.n == 0.0f ? hn::Set(d, 1.0f) : PowOneMinus<kAccurate>(d, delta, n);
 }
 
 // Phong's specular factor max(R·V, 0)ⁿ. Accurate: from δ = 1 − R·V = |R − V|²/2 (exact
@@ -429,8 +433,7 @@ HWY_INLINE VF<D> PhongDelta(D d, const V3<D>& R, const V3<D>& V) {
 }
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> PhongSpecular(D d, const V3<D>& R, const V3<D>& V, const detail::Exponent& n) {
-  if (n.n == 0.0f) return hn::Set(d, 1.0f);
-  return PowOneMinus<kAccurate>(d, PhongDelta<kAccurate>(d, R, V), n);
+  return SpecularPower<kAccurate>(d, PhongDelta<kAccurate>(d, R, V), n);
 }
 
 // Blinn's specular factor max(N·H, 0)ⁿ, N unit. Accurate: H may be any positive multiple W of
@@ -455,8 +458,7 @@ HWY_INLINE VF<D> BlinnDelta(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH) {
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> BlinnSpecular(D d, const V3<D>& N, const V3<D>& H, VF<D> NoH,
                                 const detail::Exponent& n) {
-  if (n.n == 0.0f) return hn::Set(d, 1.0f);
-  return PowOneMinus<kAccurate>(d, BlinnDelta<kAccurate>(d, N, H, NoH), n);
+  return SpecularPower<kAccurate>(d, BlinnDelta<kAccurate>(d, N, H, NoH), n);
 }
 
 // sin²α = 1 − (N·H)². Accurate: |N × H|² (Lagrange's identity; no cancellation as α → 0),

@@ -247,11 +247,8 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
     for (std::uint32_t span = first_span; span != last_span; ++span) {
       const detail::SpanRow& row = s.spans[span];
       const int y = row.y;
-      PlaneRow<D> q_row[3], screen_row[3];
-      for (int i = 0; i < 3; ++i) {
-        if (affine) screen_row[i] = PlaneRowAt(d, screen[i], y, row.lo);
-        else q_row[i] = PlaneRowAt(d, tri.q[i], y, row.lo);
-      }
+      PlaneRow<D> planes[3];  // the screen barycentrics, or the perspective q_i
+      for (int i = 0; i < 3; ++i) planes[i] = PlaneRowAt(d, affine ? screen[i] : tri.q[i], y, row.lo);
       ForEachVectorOfSpan(d, row, [&](int x, VF<D> dx, auto in_span) {
         const std::size_t pixel = r.local(x, y);
         const auto m = hn::And(in_span,
@@ -260,12 +257,12 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
         // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
         VF<D> b[3];
         if (affine) {
-          for (int i = 0; i < 3; ++i) b[i] = PlaneAt(screen_row[i], dx);
+          for (int i = 0; i < 3; ++i) b[i] = PlaneAt(planes[i], dx);
         } else {
           // w = 1/q_sum as the visibility pass formed it (the same PlaneAt and division, so
           // the same bits) is the depth the pixels this triangle won hold.
-          PerspectiveWeightsFromDepth(PlaneAt(q_row[0], dx), PlaneAt(q_row[1], dx),
-                                      PlaneAt(q_row[2], dx), hn::LoadU(d, s.depth + pixel), b);
+          PerspectiveWeightsFromDepth(PlaneAt(planes[0], dx), PlaneAt(planes[1], dx),
+                                      PlaneAt(planes[2], dx), hn::LoadU(d, s.depth + pixel), b);
         }
         auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
           return BarycentricLerp<D>(b[0], b[1], b[2], hn::Set(d, v[0]), hn::Set(d, v[stride]),

@@ -117,7 +117,7 @@ template <bool kAccurate, class D>
 HWY_INLINE V3<D> BlinnOfHalfMultiple(D d, const DrawParams& p, const V3<D>& N, const V3<D>& W) {
   VF<D> NoH;
   const VF<D> delta = BlinnDeltaOfHalfMultiple<kAccurate>(d, N, W, &NoH);
-  VF<D> s = p.shininess.n == 0.0f ? hn::Set(d, 1.0f) : PowOneMinus<kAccurate>(d, delta, p.shininess);
+  VF<D> s = SpecularPower<kAccurate>(d, delta, p.shininess);
   if (kAccurate || p.shininess.n == 0.0f) s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), s);
   return {s, s, s};
 }
@@ -139,10 +139,8 @@ template <SpecKind kSpec, bool kAccurate, class D>
 HWY_INLINE V3<D> Specular(D d, const DrawParams& p, const V3<D>& N, const V3<D>& L,
                           const V3<D>& V, VF<D> NoL, VF<D> NoV) {
   if constexpr (kSpec == SpecKind::phong) {
-    const VF<D> s = p.shininess.n == 0.0f
-                        ? hn::Set(d, 1.0f)
-                        : PowOneMinus<kAccurate>(d, PhongDeltaOfLight<kAccurate>(d, N, L, V, NoL),
-                                                 p.shininess);
+    const VF<D> s =
+        SpecularPower<kAccurate>(d, PhongDeltaOfLight<kAccurate>(d, N, L, V, NoL), p.shininess);
     return {s, s, s};
   } else if constexpr (kSpec == SpecKind::blinn) {
     return BlinnOfHalfMultiple<kAccurate>(d, p, N, Add3<D>(L, V));
