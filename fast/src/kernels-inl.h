@@ -333,23 +333,29 @@ HWY_INLINE void PowBySquaring(V (&x)[M], std::uint32_t k) {
 // PowBySquaring adds ≤ (k − 1)·2⁻⁵³: in all ≤ k·2⁻⁵³ ≤ 2⁻³³ relative before the rounding,
 // so ≤ 0.5 + k·2⁻²⁹ ulp. Every factor is ≤ 1, so a partial power below double's normals
 // (2⁻¹⁰²²) means a result that rounds to 0 in float, as the exact one does.
-template <class D>
-HWY_INLINE VF<D> PowOneMinusInDouble(D d, VF<D> delta, std::uint32_t k) {
+// Of M vectors at once, in place (as PowOneMinusInFloatOfEach below).
+template <std::size_t M, class D>
+HWY_INLINE void PowOneMinusInDoubleOfEach(D d, VF<D> (&delta)[M], std::uint32_t k) {
 #if HWY_TARGET == HWY_SCALAR
   const hn::Rebind<double, D> dd;
   using VD = hn::Vec<decltype(dd)>;
-  VD x[1] = {hn::Sub(hn::Set(dd, 1.0), hn::PromoteTo(dd, delta))};
+  VD x[M];
+  for (std::size_t i = 0; i < M; ++i) x[i] = hn::Sub(hn::Set(dd, 1.0), hn::PromoteTo(dd, delta[i]));
   PowBySquaring(x, k);
-  return hn::DemoteTo(d, x[0]);
+  for (std::size_t i = 0; i < M; ++i) delta[i] = hn::DemoteTo(d, x[i]);
 #else
   const hn::Half<D> dh;
   const hn::Rebind<double, decltype(dh)> dd;
   using VD = hn::Vec<decltype(dd)>;
   const VD one = hn::Set(dd, 1.0);
-  VD x[2] = {hn::Sub(one, hn::PromoteTo(dd, hn::LowerHalf(dh, delta))),
-             hn::Sub(one, hn::PromoteTo(dd, hn::UpperHalf(dh, delta)))};
+  VD x[2 * M];
+  for (std::size_t i = 0; i < M; ++i) {
+    x[2 * i] = hn::Sub(one, hn::PromoteTo(dd, hn::LowerHalf(dh, delta[i])));
+    x[2 * i + 1] = hn::Sub(one, hn::PromoteTo(dd, hn::UpperHalf(dh, delta[i])));
+  }
   PowBySquaring(x, k);
-  return hn::Combine(d, hn::DemoteTo(dh, x[1]), hn::DemoteTo(dh, x[0]));
+  for (std::size_t i = 0; i < M; ++i)
+    delta[i] = hn::Combine(d, hn::DemoteTo(dh, x[2 * i + 1]), hn::DemoteTo(dh, x[2 * i]));
 #endif
 }
 
@@ -370,49 +376,70 @@ HWY_INLINE void PowOneMinusInFloatOfEach(D d, VF<D> (&delta)[M], const detail::E
   }
   PowBySquaring(delta, e.k);
 }
-template <class D>
-HWY_INLINE VF<D> PowOneMinusInFloat(D d, VF<D> delta, const detail::Exponent& e) {
-  VF<D> x[1] = {delta};
-  PowOneMinusInFloatOfEach(d, x, e);
-  return x[0];
-}
 
 // (1 − δ)ⁿ for δ in [0, 1], n > 0 (a specular power written around 1, where it is
 // ill-conditioned in the cosine but not in δ); δ ≥ 1 gives 0. Integer n ≤ 2²⁰ (e.k ≠ 0):
-// by squaring in double (PowOneMinusInDouble), ≤ 0.5 + n·2⁻²⁹ ulp, where in float the powers
-// of small 1 − δ would pass through the subnormals (each such product a slow assist; double's
-// range keeps them normal); except the fast mode's n < 2¹⁰ (kFloatSquaringLimit), squared in
-// float (PowOneMinusInFloat), ≤ 0.5 + (exp((2n − 1)·u) − 1)/u ulp, results below 2⁻¹²⁰ given
-// as 0. Other n: accurate,
+// by squaring in double (PowOneMinusInDoubleOfEach), ≤ 0.5 + n·2⁻²⁹ ulp, where in float the
+// powers of small 1 − δ would pass through the subnormals (each such product a slow assist;
+// double's range keeps them normal); except the fast mode's n < 2¹⁰ (kFloatSquaringLimit),
+// squared in float (PowOneMinusInFloatOfEach), ≤ 0.5 + (exp((2n − 1)·u) − 1)/u ulp, results
+// below 2⁻¹²⁰ given as 0. Other n: accurate,
 // exp(n·log1p(−δ)) with the product n·log1p(−δ) kept as an unevaluated sum yh + yl (FMA
 // two-product): ≤ 3 + 2|n·log1p(−δ)| ulp; fast, exp(n·log(1 − δ)) (the rounding of 1 − δ
 // amplified n times).
+// Of M vectors at once, in place: lane for lane the same operations whatever M, so the same
+// bits; the shading kernel raises several lights' δ together so that their serial chains of
+// products overlap.
+template <bool kAccurate, std::size_t M, class D>
+HWY_INLINE void PowOneMinusOfEach(D d, VF<D> (&delta)[M], const detail::Exponent& e) {
+  if (!kAccurate && e.k != 0 && e.k < detail::kFloatSquaringLimit)
+    return PowOneMinusInFloatOfEach(d, delta, e);  // 0 for δ ≥ 1 and NaN by its floor
+  const VF<D> one = hn::Set(d, 1.0f);
+  hn::Mask<D> positive[M];
+  for (std::size_t i = 0; i < M; ++i) {
+    positive[i] = hn::Lt(delta[i], one);
+    // Lanes with δ ≥ 1 give 0; their argument is replaced by a harmless 0.
+    delta[i] = hn::IfThenElseZero(positive[i], delta[i]);
+  }
+  if (e.k != 0) {
+    PowOneMinusInDoubleOfEach(d, delta, e.k);
+  } else {
+    const VF<D> vn = hn::Set(d, e.n);
+    for (VF<D>& safe : delta) {
+      if constexpr (kAccurate) {
+        const VF<D> l = hn::Log1p(d, hn::Neg(safe));
+        const VF<D> yh = hn::Mul(vn, l);
+        const VF<D> yl = ProductError<D>(vn, l, yh);  // the exact rounding error of n·l
+        const VF<D> ex = hn::Exp(d, yh);
+        safe = hn::MulAdd(ex, yl, ex);
+      } else {
+        safe = hn::Exp(d, hn::Mul(vn, hn::Log(d, hn::Sub(one, safe))));
+      }
+    }
+  }
+  for (std::size_t i = 0; i < M; ++i) delta[i] = hn::IfThenElseZero(positive[i], delta[i]);
+}
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> PowOneMinus(D d, VF<D> delta, const detail::Exponent& e) {
-  if (!kAccurate && e.k != 0 && e.k < detail::kFloatSquaringLimit)
-    return PowOneMinusInFloat(d, delta, e);  // 0 for δ ≥ 1 and NaN by its floor
-  const VF<D> one = hn::Set(d, 1.0f);
-  const auto positive = hn::Lt(delta, one);
-  // Lanes with δ ≥ 1 give 0; their argument is replaced by a harmless 0.
-  const VF<D> safe = hn::IfThenElseZero(positive, delta);
-  if (e.k != 0) return hn::IfThenElseZero(positive, PowOneMinusInDouble(d, safe, e.k));
-  const VF<D> vn = hn::Set(d, e.n);
-  if constexpr (kAccurate) {
-    const VF<D> l = hn::Log1p(d, hn::Neg(safe));
-    const VF<D> yh = hn::Mul(vn, l);
-    const VF<D> yl = ProductError<D>(vn, l, yh);  // the exact rounding error of n·l
-    const VF<D> ex = hn::Exp(d, yh);
-    return hn::IfThenElseZero(positive, hn::MulAdd(ex, yl, ex));
-  } else {
-    const VF<D> x = hn::Sub(one, safe);
-    return hn::IfThenElseZero(positive, hn::Exp(d, hn::Mul(vn, hn::Log(d, x))));
-  }
+  VF<D> x[1] = {delta};
+  PowOneMinusOfEach<kAccurate>(d, x, e);
+  return x[0];
 }
 
-// A specular factor (1 − δ)ⁿ: 1 for n = 0 (0⁰ = 1, whatever δ), else PowOneMinus.
+// Specular factors (1 − δ)ⁿ, in place: 1 for n = 0 (0⁰ = 1, whatever δ), else PowOneMinus.
+template <bool kAccurate, std::size_t M, class D>
+HWY_INLINE void SpecularPowerOfEach(D d, VF<D> (&delta)[M], const detail::Exponent& n) {
+  if (n.n == 0.0f) {
+    for (VF<D>& v : delta) v = hn::Set(d, 1.0f);
+  } else {
+    PowOneMinusOfEach<kAccurate>(d, delta, n);
+  }
+}
 template <bool kAccurate, class D>
 HWY_INLINE VF<D> SpecularPower(D d, VF<D> delta, const detail::Exponent& n) {
-  return n.n == 0.0f ? hn::Set(d, 1.0f) : PowOneMinus<kAccurate>(d, delta, n);
+  VF<D> x[1] = {delta};
+  SpecularPowerOfEach<kAccurate>(d, x, n);
+  return x[0];
 }
 
 // Phong's specular factor max(R·V, 0)ⁿ. Accurate: from δ = 1 − R·V = |R − V|²/2 (exact

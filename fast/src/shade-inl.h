@@ -183,10 +183,11 @@ HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, cons
 #define SHADEPROOF_INLINE_LAMBDA __attribute__((always_inline))
 #endif
 
-// The lights whose specular powers the kernel raises together (PowOneMinusInFloatOfEach):
-// groups of 8, then of 4 (measured, 8 lights: groups of 8 are 4–9% faster than of 4, which
-// are 12% faster than one by one; groups of 2 slower than of 4).
-inline constexpr std::size_t kPowerGroup = 4;
+// The lights the kernel shades together (ShadePoints): groups of 8, then of 4, then single
+// (measured, Blinn n = 40, 8 lights: fast, groups of 8 are 4–9% faster than of 4, which are
+// 12% faster than one by one; accurate, groups of 4 are 14% faster than one by one, of 8 a
+// further 5%).
+inline constexpr std::size_t kLightGroup = 4;
 
 // Shades n points (n a multiple of the vector length): in = {Ax, Ay, Az, Nx, Ny, Nz, Ox, Oy,
 // Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
@@ -316,58 +317,71 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
       I = {hn::MulAdd(att, term.x, I.x), hn::MulAdd(att, term.y, I.y),
            hn::MulAdd(att, term.z, I.z)};
     };
-    // Fast Phong and Blinn with an exponent squared in float: whole groups of 2·kPowerGroup,
-    // then of kPowerGroup lights with their δ raised together (PowOneMinusInFloatOfEach: the
-    // same bits as one by one, the lights' serial products overlapped), then the rest one by
-    // one; the sums added in the lights' order. (The accurate kernels, in double, measured no
-    // faster so.)
+    // The lights in groups of 2·kLightGroup, then kLightGroup, then one by one, each group's
+    // parts formed for all its lights before the next part (the terms, then the specular
+    // powers raised together, then the sums): the lights' long serial chains (the square roots
+    // and divisions of S − P and the half vector, the power's squarings) overlap in the
+    // processor instead of waiting one after another. Each light's value is formed by the same
+    // operations whatever its group, and the sums are added in the lights' order: the same
+    // bits. (The generic kernel, the all-features baseline, takes them one by one.)
     std::size_t done = 0;
-    if constexpr (!kAccurate && !kGeneric && (kSpec == SpecKind::phong || kSpec == SpecKind::blinn)) {
-      if (p.shininess.k != 0 && p.shininess.k < detail::kFloatSquaringLimit) {
-        // Whole groups of `group` lights from `done` on.
-        auto raise_groups = [&](auto group) SHADEPROOF_INLINE_LAMBDA {
-          constexpr std::size_t G = decltype(group)::value;
-          for (; done + G <= p.lights.size(); done += G) {
-            VF<D> att[G], NoL[G], delta[G];
-            V3<D> term[G];
-            for (std::size_t j = 0; j < G; ++j) {
-              V3<D> L;
-              ScaledVector<D> Ls;
-              light_terms(p.lights[done + j], L, Ls, att[j], NoL[j], term[j]);
-              VF<D> NoH;
-              if constexpr (kSpec == SpecKind::phong)
-                delta[j] = PhongDeltaOfLight<false>(d, Nrm, L, V, NoL[j]);
-              else
-                delta[j] = BlinnDeltaOfHalfMultiple<false>(d, Nrm, Add3<D>(L, V), &NoH);
-            }
-            PowOneMinusInFloatOfEach(d, delta, p.shininess);
-            for (std::size_t j = 0; j < G; ++j)
-              add_light(p.lights[done + j], term[j], att[j], NoL[j], {delta[j], delta[j], delta[j]});
+    auto shade_groups = [&](auto group) SHADEPROOF_INLINE_LAMBDA {
+      constexpr std::size_t G = decltype(group)::value;
+      constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
+      for (; done + G <= p.lights.size(); done += G) {
+        VF<D> att[G], NoL[G], delta[G], NoH[G];
+        V3<D> term[G], s[G];
+        for (std::size_t j = 0; j < G; ++j) {
+          const DrawLight& light = p.lights[done + j];
+          V3<D> L;
+          ScaledVector<D> Ls;
+          light_terms(light, L, Ls, att[j], NoL[j], term[j]);
+          s[j] = {zero, zero, zero};
+          if constexpr (kGeneric) {
+            s[j] = SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL[j], NoV);
+          } else if constexpr (kSpec == SpecKind::phong) {
+            delta[j] = PhongDeltaOfLight<kAccurate>(d, Nrm, L, V, NoL[j]);
+          } else if constexpr (kSpec == SpecKind::blinn) {
+            V3<D> W;
+            if constexpr (kUnitL)  // fast: L + V
+              W = Add3<D>(L, V);
+            else  // accurate: |S − P|·V + (S − P), scaled
+              W = {hn::MulAdd(Ls.length, V.x, Ls.w.x), hn::MulAdd(Ls.length, V.y, Ls.w.y),
+                   hn::MulAdd(Ls.length, V.z, Ls.w.z)};
+            delta[j] = BlinnDeltaOfHalfMultiple<kAccurate>(d, Nrm, W, &NoH[j]);
+          } else if constexpr (kSpec != SpecKind::none) {
+            s[j] = Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL[j], NoV);
           }
-        };
-        raise_groups(std::integral_constant<std::size_t, 2 * kPowerGroup>());
-        raise_groups(std::integral_constant<std::size_t, kPowerGroup>());
+        }
+        if constexpr (!kGeneric && kPowered) {
+          if constexpr (!kAccurate && G > 1)  // the fast groups' n: squared in float
+            PowOneMinusInFloatOfEach(d, delta, p.shininess);
+          else
+            SpecularPowerOfEach<kAccurate>(d, delta, p.shininess);
+          for (std::size_t j = 0; j < G; ++j) {
+            // Blinn: 0 where N·H ≤ 0 (BlinnOfHalfMultiple); the fast mode's groups have n ≠ 0
+            if constexpr (kSpec == SpecKind::blinn && (kAccurate || G == 1))
+              if (kAccurate || p.shininess.n == 0.0f)
+                delta[j] = hn::IfThenElseZero(hn::Gt(NoH[j], zero), delta[j]);
+            s[j] = {delta[j], delta[j], delta[j]};
+          }
+        }
+        for (std::size_t j = 0; j < G; ++j) add_light(p.lights[done + j], term[j], att[j], NoL[j], s[j]);
+      }
+    };
+    // Grouped where it measured faster: the accurate kernels with a specular term (8 lights,
+    // one thread: Blinn −14%, Phong −8%, GGX −10%, Beckmann unchanged), and the fast Phong and
+    // Blinn with an exponent squared in float (the diffuse kernels, and the fast
+    // Cook–Torrance, measured no faster).
+    if constexpr (!kGeneric && kSpec != SpecKind::none) {
+      constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
+      const detail::Exponent& e = p.shininess;
+      if (kAccurate || (kPowered && e.k != 0 && e.k < detail::kFloatSquaringLimit)) {
+        shade_groups(std::integral_constant<std::size_t, 2 * kLightGroup>());
+        shade_groups(std::integral_constant<std::size_t, kLightGroup>());
       }
     }
-    for (std::size_t k = done; k < p.lights.size(); ++k) {
-      const DrawLight& light = p.lights[k];
-      V3<D> L, term;
-      ScaledVector<D> Ls;
-      VF<D> att, NoL;
-      light_terms(light, L, Ls, att, NoL, term);
-      V3<D> s = {zero, zero, zero};
-      if constexpr (kGeneric) {
-        s = SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL, NoV);
-      } else if constexpr (kSpec != SpecKind::none && !kUnitL) {
-        // accurate Blinn: W = |S − P|·V + (S − P), scaled
-        s = BlinnOfHalfMultiple<true>(d, p, Nrm, V3<D>{hn::MulAdd(Ls.length, V.x, Ls.w.x),
-                                                       hn::MulAdd(Ls.length, V.y, Ls.w.y),
-                                                       hn::MulAdd(Ls.length, V.z, Ls.w.z)});
-      } else if constexpr (kSpec != SpecKind::none) {
-        s = Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL, NoV);
-      }
-      add_light(light, term, att, NoL, s);
-    }
+    shade_groups(std::integral_constant<std::size_t, 1>());
     if constexpr (kGeneric || kEnvironment) {
       if (p.sky.present && p.reflect > 0) {
         const V3<D> R = Normalize<kAccurate>(d, ReflectView<D>(Nrm, V, NoV));

@@ -84,7 +84,7 @@ void EvaluateMode(hooks::Formula f, std::size_t n, const float* const* in, float
       }
       case Formula::pow_one_minus_of_four: {
         VF<D> x[4] = {at(0), at(1), at(2), at(3)};
-        PowOneMinusInFloatOfEach(d, x, n_);
+        PowOneMinusOfEach<kA>(d, x, n_);
         for (int k = 0; k < 4; ++k) put(k, x[k]);
         break;
       }

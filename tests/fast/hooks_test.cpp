@@ -182,9 +182,10 @@ TEST_P(HooksTest, PowOneMinusHoldsItsBounds) {
   }
 }
 
-// The fast kernel raises four lights' δ together (PowOneMinusInFloatOfEach): the same bits as
-// PowOneMinus one vector at a time, for every integer n it is used for (< 2¹⁰) and every δ,
-// including 0, 1, beyond 1, negative and NaN, with the four streams all different.
+// The kernels raise several lights' δ together (PowOneMinusOfEach): the same bits as
+// PowOneMinus one vector at a time, in both modes, for every kind of n (squared in float,
+// in double, by exp and log) and every δ, including 0, 1, beyond 1, negative and NaN, with
+// the four streams all different.
 TEST_P(HooksTest, PowOneMinusOfFourIsPowOneMinusBitForBit) {
   std::mt19937 rng(77);
   std::uniform_real_distribution<float> uniform(-0.01f, 1.2f);
@@ -196,25 +197,28 @@ TEST_P(HooksTest, PowOneMinusOfFourIsPowOneMinusBitForBit) {
     v[0] = 0, v[1] = 1, v[2] = 1.5f, v[3] = std::nanf(""), v[4] = 1 - 0x1p-24f, v[5] = 0x1p-30f;
   }
   std::rotate(delta[1].begin(), delta[1].begin() + 3, delta[1].end());  // not lane-aligned alike
-  for (auto& v : grouped) v.assign(count, -1.0f);
+  for (auto& v : grouped) v.resize(count);
   const float* in4[4] = {delta[0].data(), delta[1].data(), delta[2].data(), delta[3].data()};
   float* out4[4] = {grouped[0].data(), grouped[1].data(), grouped[2].data(), grouped[3].data()};
-  for (double n : {1.0, 2.0, 3.0, 40.0, 1000.0, 1023.0}) {
-    const float params[4] = {static_cast<float>(n), 0, 0, 0};
-    hooks::evaluate(Formula::pow_one_minus_of_four, GetParam(), Mode::fast, count, in4, out4,
-                    params);
-    for (int k = 0; k < 4; ++k) {
-      const float* in1[1] = {delta[k].data()};
-      float* out1[1] = {single.data()};
-      hooks::evaluate(Formula::pow_one_minus, GetParam(), Mode::fast, count, in1, out1, params);
-      std::size_t differ = 0;
-      for (std::size_t i = 0; i < count; ++i)
-        differ += std::memcmp(&grouped[k][i], &single[i], sizeof(float)) != 0;
-      EXPECT_EQ(differ, 0u) << "n " << n << " stream " << k;
+  for (Mode mode : {Mode::fast, Mode::accurate})
+    for (double n : {1.0, 2.0, 3.0, 40.0, 1000.0, 1023.0, 1024.0, 1e5, 40.5, 0x1p21}) {
+      for (auto& v : grouped) std::fill(v.begin(), v.end(), -1.0f);
+      const float params[4] = {static_cast<float>(n), 0, 0, 0};
+      hooks::evaluate(Formula::pow_one_minus_of_four, GetParam(), mode, count, in4, out4, params);
+      for (int k = 0; k < 4; ++k) {
+        const float* in1[1] = {delta[k].data()};
+        float* out1[1] = {single.data()};
+        hooks::evaluate(Formula::pow_one_minus, GetParam(), mode, count, in1, out1, params);
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < count; ++i)
+          differ += std::memcmp(&grouped[k][i], &single[i], sizeof(float)) != 0;
+        EXPECT_EQ(differ, 0u) << "mode " << int(mode) << " n " << n << " stream " << k;
+      }
+      EXPECT_EQ(grouped[0][0], 1.0f) << "mode " << int(mode) << " n " << n;  // δ = 0
+      EXPECT_EQ(grouped[0][1], 0.0f) << "mode " << int(mode) << " n " << n;  // δ = 1
+      EXPECT_EQ(grouped[0][2], 0.0f) << "mode " << int(mode) << " n " << n;  // δ > 1
+      EXPECT_EQ(grouped[2][3], 0.0f) << "mode " << int(mode) << " n " << n;  // NaN gives 0
     }
-    EXPECT_EQ(grouped[0][0], 1.0f) << "n " << n;  // δ = 0
-    EXPECT_EQ(grouped[2][3], 0.0f) << "n " << n;  // NaN gives 0
-  }
 }
 
 // A non-finite normal gives a NaN pixel (counted by the render as non-finite), not the

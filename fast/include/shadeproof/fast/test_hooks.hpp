@@ -31,8 +31,8 @@ enum class Formula {
   barycentric_lerp,        // in: b0, b1, b2, a0, a1, a2          out: Σ bᵢ·aᵢ
   perspective_weights,     // in: q0, q1, q2, q_sum (qᵢ = bᵢ/wᵢ)  out: b′ᵢ = qᵢ/q_sum (3)
   phong_normal,            // in: b0, b1, b2, n0 (3), n1 (3), n2 (3)  out: Σbᵢnᵢ/|…| (3)
-  pow_one_minus_of_four,   // in: δ (4); params: n     out: (1 − δ)ⁿ (4), the fast kernel's
-                           // four lights at once (integer n < 2¹⁰; either mode)
+  pow_one_minus_of_four,   // in: δ (4); params: n     out: (1 − δ)ⁿ (4), the kernels'
+                           // four lights at once (PowOneMinusOfEach of the mode)
 };
 
 struct FormulaInfo {
