@@ -298,7 +298,8 @@ HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const ScaledVector
   const auto nonzero = hn::And(hn::Gt(a.max_abs, zero), hn::Gt(b.max_abs, zero));
   const VF<D> safe = hn::IfThenElse(nonzero, lengths, hn::Set(d, 1.0f));
   VF<D> dot = DotCompensated<D>(a.w, b.w);
-  if (b_lo != nullptr) dot = hn::Add(dot, Dot<D>(a.w, Scale3<D>(b.scale, *b_lo)));
+  // a·(s·b_lo) = s·(a·b_lo) (s a power of two: exact, and so is its product in the FMA)
+  if (b_lo != nullptr) dot = hn::MulAdd(b.scale, Dot<D>(a.w, *b_lo), dot);
   return hn::IfThenElseZero(nonzero, hn::Div(dot, safe));
 }
 
