@@ -93,9 +93,12 @@ HWY_INLINE V3<D> CookTorranceSpecular(D d, const DrawParams& p, const V3<D>& N, 
 }
 
 // Blinn's specular factor from W, a positive multiple of the half vector (L + V, or the
-// accurate kernel's |S − P|·V + (S − P) scaled): N·H > 0 decides where it is lit (in the
-// fast mode, where δ = 1 − N·H, the power itself gives 0 for N·H ≤ 0 unless n = 0).
-// Accurate: BlinnSpecular takes W as it is (its length cancels; N·W has N·H's sign). Fast:
+// accurate kernel's |S − P|·V + (S − P) scaled): the power gives 0 where δ ≥ 1, i.e. where
+// N·H ≤ 0, and for n = 0 (where it gives 1) the sign of N·H decides where it is lit. Near
+// N·H = 0 the two tests differ only where |N·H| is within the rounding of N (and, for the
+// mask, of the dot itself), ~2⁻²³, where (N·H)ⁿ ≤ 2⁻²³ⁿ either way.
+// Accurate: BlinnSpecular takes W as it is (its length cancels; N·W has N·H's sign; W = 0
+// gives δ = 0/0, NaN, which the power turns into 0). Fast:
 // N·H of H = W/‖W‖ by the approximate reciprocal square root (measured: 1480 against 4880
 // times the floor on stiff_shininess_1e4 where N·H was formed as (N·W)/‖W‖, whose product
 // rounds once more after the cancellation-prone dot).
@@ -118,7 +121,7 @@ HWY_INLINE V3<D> BlinnOfHalfMultiple(D d, const DrawParams& p, const V3<D>& N, c
   VF<D> NoH;
   const VF<D> delta = BlinnDeltaOfHalfMultiple<kAccurate>(d, N, W, &NoH);
   VF<D> s = SpecularPower<kAccurate>(d, delta, p.shininess);
-  if (kAccurate || p.shininess.n == 0.0f) s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), s);
+  if (p.shininess.n == 0.0f) s = hn::IfThenElseZero(hn::Gt(NoH, hn::Zero(d)), s);
   return {s, s, s};
 }
 
@@ -359,9 +362,9 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
           else
             SpecularPowerOfEach<kAccurate>(d, delta, p.shininess);
           for (std::size_t j = 0; j < G; ++j) {
-            // Blinn: 0 where N·H ≤ 0 (BlinnOfHalfMultiple); the fast mode's groups have n ≠ 0
-            if constexpr (kSpec == SpecKind::blinn && (kAccurate || G == 1))
-              if (kAccurate || p.shininess.n == 0.0f)
+            // Blinn with n = 0: 0 where N·H ≤ 0 (BlinnOfHalfMultiple); groups have n ≠ 0
+            if constexpr (kSpec == SpecKind::blinn && G == 1)
+              if (p.shininess.n == 0.0f)
                 delta[j] = hn::IfThenElseZero(hn::Gt(NoH[j], zero), delta[j]);
             s[j] = {delta[j], delta[j], delta[j]};
           }
@@ -376,7 +379,8 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     if constexpr (!kGeneric && kSpec != SpecKind::none) {
       constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
       const detail::Exponent& e = p.shininess;
-      if (kAccurate || (kPowered && e.k != 0 && e.k < detail::kFloatSquaringLimit)) {
+      if (kAccurate ? kSpec != SpecKind::blinn || e.n != 0.0f
+                    : kPowered && e.k != 0 && e.k < detail::kFloatSquaringLimit) {
         shade_groups(std::integral_constant<std::size_t, 2 * kLightGroup>());
         shade_groups(std::integral_constant<std::size_t, kLightGroup>());
       }
