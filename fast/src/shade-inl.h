@@ -334,11 +334,12 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
       for (; done + G <= p.lights.size(); done += G) {
         VF<D> att[G], NoL[G], delta[G], NoH[G];
         V3<D> term[G], s[G];
-        for (std::size_t j = 0; j < G; ++j) {
-          const DrawLight& light = p.lights[done + j];
-          V3<D> L;
-          ScaledVector<D> Ls;
-          light_terms(light, L, Ls, att[j], NoL[j], term[j]);
+        // The light vectors and terms, and each light's specular part up to its power: in
+        // one loop (accurate), or the specular parts in a second loop after all the lights'
+        // terms (fast: 8 lights, Blinn −12%, Phong −6%; accurate 9–12% slower so, its longer
+        // light terms then held across the loop).
+        auto specular_part = [&](std::size_t j, const V3<D>& L,
+                                 const ScaledVector<D>& Ls) SHADEPROOF_INLINE_LAMBDA {
           s[j] = {zero, zero, zero};
           if constexpr (kGeneric) {
             s[j] = SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL[j], NoV);
@@ -355,6 +356,20 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
           } else if constexpr (kSpec != SpecKind::none) {
             s[j] = Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL[j], NoV);
           }
+        };
+        if constexpr (kAccurate) {
+          for (std::size_t j = 0; j < G; ++j) {
+            V3<D> L;
+            ScaledVector<D> Ls;
+            light_terms(p.lights[done + j], L, Ls, att[j], NoL[j], term[j]);
+            specular_part(j, L, Ls);
+          }
+        } else {
+          V3<D> L[G];
+          ScaledVector<D> Ls;  // not formed in the fast mode
+          for (std::size_t j = 0; j < G; ++j)
+            light_terms(p.lights[done + j], L[j], Ls, att[j], NoL[j], term[j]);
+          for (std::size_t j = 0; j < G; ++j) specular_part(j, L[j], Ls);
         }
         if constexpr (!kGeneric && kPowered) {
           if constexpr (!kAccurate && G > 1)  // the fast groups' n: squared in float
