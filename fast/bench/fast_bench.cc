@@ -30,17 +30,17 @@ using detail::Backend;
 // counted from the operations it executes (an FMA is 2; add, multiply, sqrt, div, min/max,
 // compare and select 1; conversions, bit operations on exponents and shuffles not counted;
 // an operation on double lanes counts for the two halves, so one per pixel).
-// Accurate 164: S − P as a TwoSum pair 42; its preparation for the cosine (max|·|, scaling,
+// Accurate 155: S − P as a TwoSum pair 42; its preparation for the cosine (max|·|, scaling,
 // length) 11 and |S − P| 1; attenuation 6; N·L by CosineBetween (DotCompensated 25, the low
-// part 9, lengths, guards and the division 7) 41; Lambert and the ambient/diffuse terms 7;
-// W = |S − P|·V + (S − P) 6, N·W 5; δ = |ℓN − W|²/(2‖W‖²) 19; the power 10 (compare and two
-// selects, 1 − δ, six products in double); N·H > 0 and N·L > 0 with their selects 4; the
-// specular terms 6 and the sum 6.
+// part 7, lengths, guards and the division 7) 39; Lambert and the ambient/diffuse terms 7;
+// W = |S − P|·V + (S − P) 6; δ = |ℓN − W|²/(2‖W‖²) 19; the power 10 (compare and two
+// selects, 1 − δ, six products in double; its δ ≥ 1 test also zeroes N·H ≤ 0); N·L > 0 with
+// its select 2; the specular terms 6 and the sum 6.
 // Fast 95: S − P 9; its normalisation with the length 17; attenuation 11; N·L 5; Lambert and
 // the terms 7; L + V 3, H = (L + V)/‖L + V‖ 14 (no guard for L + V = 0), N·H 5; δ 1; the
 // power 9 (the floor's compare and select, which also zero N·H ≤ 0, 1 − δ, six products in
 // float); N·L > 0 with its select 2; the terms 6 and the sum 6.
-constexpr double kBlinnFlopsAccurate = 164;
+constexpr double kBlinnFlopsAccurate = 155;
 constexpr double kBlinnFlopsFast = 95;
 
 // This thread's CPU time in seconds: the peak is then measured like the kernel's rate (CPU

@@ -196,9 +196,11 @@ inline constexpr std::size_t kLightGroup = 4;
 // Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
 // anchor A and a small offset O, so that S − P = (S − A) − O keeps its relative accuracy
 // when the light S (or the eye) is near P. in[6..8] null means O = 0. out = {R, G, B}.
-template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric>
-HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* const* in,
-                              float* const* out) {
+// kGrouped: the lights shaded in groups (ShadePoints decides), else one by one.
+template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric,
+          bool kGrouped>
+HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float* const* in,
+                                float* const* out) {
   using D = hn::ScalableTag<float>;
   const D d;
   const std::size_t N = hn::Lanes(d);
@@ -387,18 +389,9 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
         for (std::size_t j = 0; j < G; ++j) add_light(p.lights[done + j], term[j], att[j], NoL[j], s[j]);
       }
     };
-    // Grouped where it measured faster: the accurate kernels with a specular term (8 lights,
-    // one thread: Blinn −14%, Phong −8%, GGX −10%, Beckmann unchanged), and the fast Phong and
-    // Blinn with an exponent squared in float (the diffuse kernels, and the fast
-    // Cook–Torrance, measured no faster).
-    if constexpr (!kGeneric && kSpec != SpecKind::none) {
-      constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
-      const detail::Exponent& e = p.shininess;
-      if (kAccurate ? kSpec != SpecKind::blinn || e.n != 0.0f
-                    : kPowered && e.k != 0 && e.k < detail::kFloatSquaringLimit) {
-        shade_groups(std::integral_constant<std::size_t, 2 * kLightGroup>());
-        shade_groups(std::integral_constant<std::size_t, kLightGroup>());
-      }
+    if constexpr (kGrouped) {
+      shade_groups(std::integral_constant<std::size_t, 2 * kLightGroup>());
+      shade_groups(std::integral_constant<std::size_t, kLightGroup>());
     }
     shade_groups(std::integral_constant<std::size_t, 1>());
     if constexpr (kGeneric || kEnvironment) {
@@ -429,6 +422,27 @@ HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* c
     hn::StoreU(hn::IfThenElse(invalid, nan, I.y), d, out[1] + i);
     hn::StoreU(hn::IfThenElse(invalid, nan, I.z), d, out[2] + i);
   }
+}
+
+// The kernel of a feature set: its lights grouped where that measured faster, the accurate
+// kernels with a specular term (8 lights, one thread: Blinn −14%, Phong −8%, GGX −10%,
+// Beckmann unchanged) and the fast Phong and Blinn with an exponent squared in float (the
+// diffuse kernels, and the fast Cook–Torrance, measured no faster), and only where a group
+// can form: the grouped loop, compiled apart, would otherwise slow the lights one by one
+// (its register pressure shared: accurate Blinn, 1 light, 10.5 → 12.4 µs).
+template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric>
+HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* const* in,
+                              float* const* out) {
+  constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
+  const detail::Exponent& e = p.shininess;
+  if constexpr (!kGeneric && kSpec != SpecKind::none) {
+    if (p.lights.size() >= kLightGroup &&
+        (kAccurate ? kSpec != SpecKind::blinn || e.n != 0.0f
+                   : kPowered && e.k != 0 && e.k < detail::kFloatSquaringLimit))
+      return ShadePointsOf<kSpec, kLocalViewer, kEnvironment, kAccurate, kGeneric, true>(p, n, in,
+                                                                                        out);
+  }
+  ShadePointsOf<kSpec, kLocalViewer, kEnvironment, kAccurate, kGeneric, false>(p, n, in, out);
 }
 
 using ShadeFn = void (*)(const DrawParams&, std::size_t, const float* const*, float* const*);

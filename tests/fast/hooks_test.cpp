@@ -4,6 +4,7 @@
 
 #include "shadeproof/fast/test_hooks.hpp"
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -219,6 +220,52 @@ TEST_P(HooksTest, PowOneMinusOfFourIsPowOneMinusBitForBit) {
       EXPECT_EQ(grouped[0][2], 0.0f) << "mode " << int(mode) << " n " << n;  // δ > 1
       EXPECT_EQ(grouped[2][3], 0.0f) << "mode " << int(mode) << " n " << n;  // NaN gives 0
     }
+}
+
+// The kernels shade four or more lights in groups (of eight, then four, then one by one): every
+// light counted once, with its own terms. Each light's contribution is measured alone (the
+// one-light kernel, ungrouped) against the unlit point; their sum must give the many-light
+// shade, to the roundings of the sums (a light missed or counted twice is ≥ 0.02 off).
+TEST_P(HooksTest, GroupedLightsSumAsTheLightsAlone) {
+  model::Scene scene = lit_emitting_scene();
+  scene.materials[0].specular = {0.5, 0.25, 0.125};
+  scene.materials[0].shininess = 20;
+  const float P[3] = {0, 0, -1}, N[3] = {0.125f, -0.25f, 2};
+  std::vector<model::Light> lights;
+  for (int j = 0; j < 13; ++j) {
+    model::Light light;
+    light.type = model::LightType::directional;
+    const double a = 0.4 * j, tilt = 0.05 + 0.06 * j;  // all in front of the surface
+    light.direction = model::Vec3(-std::sin(tilt) * std::cos(a), -std::sin(tilt) * std::sin(a),
+                                  -std::cos(tilt));
+    light.diffuse = {0.02 + 0.01 * j, 0.03 + 0.005 * j, 0.1 - 0.005 * j};
+    light.specular = {0.04 + 0.01 * (j % 5), 0.05, 0.02 + 0.01 * j};
+    light.ambient = {0.002 * j, 0.001, 0};
+    lights.push_back(light);
+  }
+  for (Mode mode : {Mode::accurate, Mode::fast}) {
+    scene.lights.clear();
+    float base[3];
+    hooks::shade(scene, GetParam(), mode, P, N, base);
+    std::vector<std::array<double, 3>> alone;
+    for (const model::Light& light : lights) {
+      scene.lights = {light};
+      float rgb[3];
+      hooks::shade(scene, GetParam(), mode, P, N, rgb);
+      alone.push_back({rgb[0] - double{base[0]}, rgb[1] - double{base[1]}, rgb[2] - double{base[2]}});
+      EXPECT_GT(alone.back()[0], 0.02) << "mode " << int(mode);
+    }
+    for (std::size_t count : {4u, 5u, 8u, 12u, 13u}) {
+      scene.lights.assign(lights.begin(), lights.begin() + static_cast<std::ptrdiff_t>(count));
+      float rgb[3];
+      hooks::shade(scene, GetParam(), mode, P, N, rgb);
+      for (int c = 0; c < 3; ++c) {
+        double want = base[c];
+        for (std::size_t j = 0; j < count; ++j) want += alone[j][static_cast<std::size_t>(c)];
+        EXPECT_NEAR(rgb[c], want, 1e-5) << "mode " << int(mode) << " lights " << count << " channel " << c;
+      }
+    }
+  }
 }
 
 // A non-finite normal gives a NaN pixel (counted by the render as non-finite), not the
