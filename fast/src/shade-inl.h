@@ -181,6 +181,10 @@ HWY_INLINE V3<D> SpecularAnyModel(D d, const DrawParams& p, const V3<D>& N, cons
   return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
 }
 
+// The models whose specular factor is a power (1 − δ)ⁿ, raised for a group's lights together.
+template <SpecKind kSpec>
+inline constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
+
 // A lambda the compiler must inline (the kernel's per-light parts, called from two loops).
 #ifndef SHADEPROOF_INLINE_LAMBDA
 #define SHADEPROOF_INLINE_LAMBDA __attribute__((always_inline))
@@ -196,7 +200,8 @@ inline constexpr std::size_t kLightGroup = 4;
 // Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
 // anchor A and a small offset O, so that S − P = (S − A) − O keeps its relative accuracy
 // when the light S (or the eye) is near P. in[6..8] null means O = 0. out = {R, G, B}.
-// kGrouped: the lights shaded in groups (ShadePoints decides), else one by one.
+// kGrouped: the lights shaded in groups (ShadePoints decides: never for Blinn with n = 0, and
+// in the fast mode only for an exponent squared in float), else one by one.
 template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric,
           bool kGrouped>
 HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float* const* in,
@@ -332,7 +337,6 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
     std::size_t done = 0;
     auto shade_groups = [&](auto group) SHADEPROOF_INLINE_LAMBDA {
       constexpr std::size_t G = decltype(group)::value;
-      constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
       for (; done + G <= p.lights.size(); done += G) {
         VF<D> att[G], NoL[G], delta[G], NoH[G];
         V3<D> term[G], s[G];
@@ -373,14 +377,14 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
             light_terms(p.lights[done + j], L[j], Ls, att[j], NoL[j], term[j]);
           for (std::size_t j = 0; j < G; ++j) specular_part(j, L[j], Ls);
         }
-        if constexpr (!kGeneric && kPowered) {
-          if constexpr (!kAccurate && G > 1)  // the fast groups' n: squared in float
+        if constexpr (!kGeneric && kPowered<kSpec>) {
+          if constexpr (!kAccurate && kGrouped)  // the grouped fast n: squared in float
             PowOneMinusInFloatOfEach(d, delta, p.shininess);
           else
             SpecularPowerOfEach<kAccurate>(d, delta, p.shininess);
           for (std::size_t j = 0; j < G; ++j) {
-            // Blinn with n = 0: 0 where N·H ≤ 0 (BlinnOfHalfMultiple); groups have n ≠ 0
-            if constexpr (kSpec == SpecKind::blinn && G == 1)
+            // Blinn with n = 0 (never grouped): 0 where N·H ≤ 0 (BlinnOfHalfMultiple)
+            if constexpr (kSpec == SpecKind::blinn && !kGrouped)
               if (p.shininess.n == 0.0f)
                 delta[j] = hn::IfThenElseZero(hn::Gt(NoH[j], zero), delta[j]);
             s[j] = {delta[j], delta[j], delta[j]};
@@ -433,12 +437,11 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
 template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric>
 HWY_NOINLINE void ShadePoints(const DrawParams& p, std::size_t n, const float* const* in,
                               float* const* out) {
-  constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::blinn;
   const detail::Exponent& e = p.shininess;
   if constexpr (!kGeneric && kSpec != SpecKind::none) {
     if (p.lights.size() >= kLightGroup &&
         (kAccurate ? kSpec != SpecKind::blinn || e.n != 0.0f
-                   : kPowered && e.k != 0 && e.k < detail::kFloatSquaringLimit))
+                   : kPowered<kSpec> && e.k != 0 && e.k < detail::kFloatSquaringLimit))
       return ShadePointsOf<kSpec, kLocalViewer, kEnvironment, kAccurate, kGeneric, true>(p, n, in,
                                                                                         out);
   }
