@@ -1,5 +1,5 @@
 // Benchmarks of the fast path: whole frames (the two 1920×1080 performance scenes and the
-// standard 256×256 scenes), the shading kernel per model and light count on every target
+// standard 256×256 scenes; the two modes' frames also interleaved, for their ratio), the shading kernel per model and light count on every target
 // against the FMA peak measured in the same run, the set-up stages, binning, and each tile
 // pass alone (rasterization, shading, the store).
 //   fast_bench --benchmark_out=fast.json --benchmark_out_format=json
@@ -133,6 +133,43 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
   state.SetLabel(log.target + (generic ? " generic" : " specialised"));
 }
 
+// The two modes' frames of one scene interleaved frame by frame (accurate then fast, then
+// fast then accurate, …), each with its own Renderer after a warm-up frame: the machine's
+// speed drifts by more than the modes differ, and a drift slows both alike here. The time is
+// both frames'; the counters give each mode's mean frame and accurate ÷ fast, the ratio of
+// their total times.
+void BM_ModeRatio(benchmark::State& state, const model::Scene& scene) {
+  Options o[2];
+  o[0].mode = Mode::accurate;
+  o[1].mode = Mode::fast;
+  model::Image image[2];
+  Renderer renderer[2];
+  for (int m = 0; m < 2; ++m) {
+    o[m].threads = static_cast<int>(state.range(0));
+    renderer[m].render_into(scene, o[m], image[m]);  // warm-up
+  }
+  double total[2] = {0, 0};
+  bool accurate_first = true;
+  for (auto _ : state) {
+    double both = 0;
+    for (int k = 0; k < 2; ++k) {
+      const int m = accurate_first ? k : 1 - k;
+      const auto start = std::chrono::steady_clock::now();
+      renderer[m].render_into(scene, o[m], image[m]);
+      benchmark::DoNotOptimize(image[m].r.data());
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      total[m] += s;
+      both += s;
+    }
+    accurate_first = !accurate_first;
+    state.SetIterationTime(both);
+  }
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["accurate_ms"] = 1e3 * total[0] / frames;
+  state.counters["fast_ms"] = 1e3 * total[1] / frames;
+  state.counters["accurate_over_fast"] = total[0] / total[1];
+}
+
 // The set-up stages in double: frame (vertices, normals), triangles, binning (the vertex
 // colours zeroed, not lit).
 void set_up(const model::Scene& scene, detail::Frame& f) {
@@ -220,6 +257,10 @@ void register_all() {
     benchmark::RegisterBenchmark(("BM_Frame/tiny_triangles/" + m).c_str(), BM_Frame, tiny, mode, false)
         ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
   }
+  for (const auto& [name, scene] : {std::pair{"sphere_1_light", &one}, {"sphere_8_lights", &eight},
+                                     {"tiny_triangles", &tiny}})
+    benchmark::RegisterBenchmark(("BM_ModeRatio/" + std::string(name)).c_str(), BM_ModeRatio, *scene)
+        ->Arg(threads)->UseManualTime()->Unit(benchmark::kMillisecond);
   // Specialised against the generic all-features kernel.
   for (bool generic : {false, true}) {
     const std::string g = generic ? "generic" : "specialised";
