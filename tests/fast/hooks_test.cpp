@@ -252,7 +252,8 @@ TEST_P(HooksTest, GroupedLightsSumAsTheLightsAlone) {
       scene.lights = {light};
       float rgb[3];
       hooks::shade(scene, GetParam(), mode, P, N, rgb);
-      alone.push_back({rgb[0] - double{base[0]}, rgb[1] - double{base[1]}, rgb[2] - double{base[2]}});
+      alone.push_back({double{rgb[0]} - double{base[0]}, double{rgb[1]} - double{base[1]},
+                       double{rgb[2]} - double{base[2]}});
       EXPECT_GT(alone.back()[0], 0.02) << "mode " << int(mode);
     }
     for (std::size_t count : {4u, 5u, 8u, 12u, 13u}) {

@@ -83,7 +83,7 @@ Scene rounded_to_float32(const Scene& scene) {
     round_all(m.reflect);
     round_all(m.refract);
     round_all(m.ior);
-    for (Color& c : m.texture.colors) round_all(c);
+    for (Color& colour : m.texture.colors) round_all(colour);
     round_all(m.texture.size);
   }
   Environment& e = s.environment;
