@@ -1,7 +1,8 @@
 // Benchmarks of the fast path: whole frames (the two 1920×1080 performance scenes and the
-// standard 256×256 scenes; the two modes' frames also interleaved, for their ratio), the shading kernel per model and light count on every target
-// against the FMA peak measured in the same run, the set-up stages, binning, and each tile
-// pass alone (rasterization, shading, the store).
+// standard 256×256 scenes; the two modes' frames also interleaved, for their ratio), the
+// shading kernel per model and light count on every target against the FMA peak measured in
+// the same run, the set-up stages, binning, and each tile pass alone (rasterization, shading,
+// the store).
 //   fast_bench --benchmark_out=fast.json --benchmark_out_format=json
 #include "backend.hpp"
 #include "frame.hpp"
@@ -157,9 +158,9 @@ void BM_ModeRatio(benchmark::State& state, const model::Scene& scene) {
       const auto start = std::chrono::steady_clock::now();
       renderer[m].render_into(scene, o[m], image[m]);
       benchmark::DoNotOptimize(image[m].r.data());
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      total[m] += s;
-      both += s;
+      const std::chrono::duration<double> s = std::chrono::steady_clock::now() - start;
+      total[m] += s.count();
+      both += s.count();
     }
     accurate_first = !accurate_first;
     state.SetIterationTime(both);

@@ -126,17 +126,18 @@ TEST_P(ShadingTest, CookTorranceEachDistributionAndFresnel) {
 }
 
 // Gouraud and Phong against per-vertex normals n0 = +z, n1 = (0.6, 0, 0.8),
-// n2 = (0, 0.6, 0.8), diffuse only, L = +z: at barycentrics (b0, b1, b2) Gouraud gives
-// Kd·(b0 + 0.8 b1 + 0.8 b2), Phong Kd·(N·L)/|N| with N = Σ bᵢnᵢ. The triangle lies in
-// z = 0 facing the camera, so perspective and screen weights coincide.
-// In both windings (Gouraud and Phong; a flat face's normal turns with its winding): the
-// set-up orients every triangle one way, so a triangle listed the other way round has its
-// corners 1 and 2 exchanged, and its attributes must follow them. The three vertex normals
-// light their corners differently, so that an exchange shows.
+// n2 = (0, 0.28, 0.96), diffuse only, L = +z: at barycentrics (b0, b1, b2) Gouraud gives
+// Kd·Σ bᵢ(nᵢ·L), Phong Kd·(N·L)/|N| with N = Σ bᵢnᵢ. The triangle lies in z = 0 facing the
+// camera, so perspective and screen weights coincide. In both windings (Gouraud and Phong; a
+// flat face's normal turns with its winding): the set-up orients every triangle one way, so
+// a triangle listed the other way round has its corners 1 and 2 exchanged, and its attributes
+// must follow them; the three normals light their corners differently, so that an exchange
+// shows.
 TEST_P(ShadingTest, GouraudAndPhongInterpolateAsDerived) {
   model::Material m;
   m.diffuse = {1, 0.5, 0.25};
   m.specular_model = model::SpecularModel::none;
+  const Vec3 normal[3] = {{0, 0, 1}, {0.6, 0, 0.8}, {0, 0.28, 0.96}};
   for (const bool reversed : {false, true}) {
     for (auto shading : {model::Shading::gouraud, model::Shading::phong, model::Shading::flat}) {
       if (reversed && shading == model::Shading::flat) continue;
@@ -144,19 +145,18 @@ TEST_P(ShadingTest, GouraudAndPhongInterpolateAsDerived) {
       model::Scene s = facing_triangle(m, shading);
       if (reversed) s.objects[0].mesh.triangles = {{0, 2, 1}};
       s.objects[0].normals = model::NormalSource::file;
-      s.objects[0].mesh.file_normals = {{0, 0, 1}, {0.6, 0, 0.8}, {0, 0.28, 0.96}};
+      s.objects[0].mesh.file_normals = {normal[0], normal[1], normal[2]};
       s.lights.push_back(directional({0, 0, 1}));
       const model::Image image = render(s, options());
       for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
           const Vec3 p = world_at_screen(x + 0.5, y + 0.5, kSize);
           const double b1 = (p.x() + 1) / 4, b2 = (p.y() + 1) / 4, b0 = 1 - b1 - b2;
+          const Vec3 n = b0 * normal[0] + b1 * normal[1] + b2 * normal[2];
           double lit = 1;  // flat: the face normal +z
-          if (shading == model::Shading::gouraud) lit = b0 + 0.8 * b1 + 0.96 * b2;
-          if (shading == model::Shading::phong) {
-            const Vec3 n = b0 * Vec3(0, 0, 1) + b1 * Vec3(0.6, 0, 0.8) + b2 * Vec3(0, 0.28, 0.96);
-            lit = n.z() / n.norm();
-          }
+          if (shading == model::Shading::gouraud)  // Σ bᵢ(nᵢ·L), L = +z
+            lit = b0 * normal[0].z() + b1 * normal[1].z() + b2 * normal[2].z();
+          if (shading == model::Shading::phong) lit = n.z() / n.norm();
           const std::size_t i = image.index(x, y);
           ASSERT_NEAR(image.r[i], lit, kTolerance) << x << "," << y << " mode " << int(shading);
           ASSERT_NEAR(image.b[i], 0.25 * lit, kTolerance) << x << "," << y;
