@@ -138,6 +138,106 @@ HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScrat
     if (detail::row_span(tri, y, xa, xb, lo, hi)) emit(y, lo, hi);
 }
 
+// Writes every channel of rows [ya, yb] of the tile r from its buffers b: colour where
+// covered, the background elsewhere (so an image can be reused from frame to frame,
+// render_into). The image is planar like the
+// tile's buffers, so each row goes out as whole vectors per channel; the depth buffer is
+// already +inf wherever no triangle won (VisibilityPass writes depth and id together).
+// Where a row of the image starts on a whole vector (its channels are cache-line aligned,
+// model::Channel, so every row when the width is a multiple of the lanes), its whole vectors
+// are streamed (non-temporal stores: the 24 bytes a pixel of the frame are not read back, so
+// they need not be fetched into the cache first); the caller fences (FlushStream) before the
+// image is read.
+inline void StoreRows(const detail::Frame& f, const TileRect& r, const detail::TileBuffers& b,
+                      int ya, int yb, model::Image& image, detail::TileCounts& counts) {
+  using D = hn::ScalableTag<float>;
+  const D d;
+  const hn::RebindToUnsigned<D> du;
+  const int N = static_cast<int>(hn::Lanes(d));
+  const VF<D> background[3] = {hn::Set(d, f.background[0]), hn::Set(d, f.background[1]),
+                               hn::Set(d, f.background[2])};
+  const VF<D> one = hn::Set(d, 1.0f), zero = hn::Zero(d);
+  float* out_rgb[3] = {image.r.data(), image.g.data(), image.b.data()};
+  const int width = r.x1 - r.x0 + 1;
+  std::size_t covered = 0, nonfinite = 0;
+  for (int y = ya; y <= yb; ++y) {
+    const std::size_t row = r.local(r.x0, y), out_row = image.index(r.x0, y);
+    const bool streamed = out_row % static_cast<std::size_t>(N) == 0;  // whole vectors aligned
+    for (int x = 0; x < width; x += N) {
+      const std::size_t i = row + static_cast<std::size_t>(x);
+      const std::size_t o = out_row + static_cast<std::size_t>(x);
+      const auto id = hn::LoadU(du, b.id + i);
+      const auto hit = hn::RebindMask(d, hn::Ne(id, hn::Zero(du)));
+      VF<D> rgb[3];
+      for (int c = 0; c < 3; ++c) rgb[c] = hn::IfThenElse(hit, hn::LoadU(d, b.rgb[c] + i), background[c]);
+      const VF<D> depth = hn::LoadU(d, b.depth + i);
+      const VF<D> coverage = hn::IfThenElse(hit, one, zero);
+      const auto finite =
+          hn::And(hn::IsFinite(rgb[0]), hn::And(hn::IsFinite(rgb[1]), hn::IsFinite(rgb[2])));
+      if (x + N <= width) {
+        auto put = [streamed](auto v, auto tag, auto* to) {
+          if (streamed) hn::Stream(v, tag, to);
+          else hn::StoreU(v, tag, to);
+        };
+        for (int c = 0; c < 3; ++c) put(rgb[c], d, out_rgb[c] + o);
+        put(coverage, d, image.coverage.data() + o);
+        put(id, du, image.id.data() + o);
+        put(depth, d, image.depth.data() + o);
+        covered += hn::CountTrue(d, hit);
+        nonfinite += hn::CountTrue(d, hn::AndNot(finite, hit));
+      } else {  // the row's last, partial vector
+        const auto tail = hn::FirstN(d, static_cast<std::size_t>(width - x));
+        for (int c = 0; c < 3; ++c) hn::BlendedStore(rgb[c], tail, d, out_rgb[c] + o);
+        hn::BlendedStore(coverage, tail, d, image.coverage.data() + o);
+        hn::BlendedStore(id, hn::RebindMask(du, tail), du, image.id.data() + o);
+        hn::BlendedStore(depth, tail, d, image.depth.data() + o);
+        covered += hn::CountTrue(d, hn::And(hit, tail));
+        nonfinite += hn::CountTrue(d, hn::And(hn::AndNot(finite, hit), tail));
+      }
+    }
+  }
+  counts.covered += covered;
+  counts.nonfinite += nonfinite;
+}
+
+// The tile the scratch's current buffers hold, whole.
+inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScratch& s,
+                      model::Image& image, detail::TileCounts& counts) {
+  StoreRows(f, r, s.buffers[s.current], r.y0, r.y1, image, counts);
+}
+
+// The pending tile's next `rows` rows (or as many as are left), then none is pending if none
+// is left.
+inline void StorePendingRows(const detail::Frame& f, TileScratch& s, int rows) {
+  detail::PendingStore& p = s.pending;
+  if (p.from == nullptr) return;
+  const int end = p.y1 + 1 - p.next <= rows ? p.y1 + 1 : p.next + rows;
+  StoreRows(f, TileRect{p.x0, p.y0, p.x1, p.y1}, *p.from, p.next, end - 1, *p.image, *p.counts);
+  p.next = end;
+  if (end > p.y1) p.from = nullptr;
+}
+inline void StorePendingTile(const detail::Frame& f, TileScratch& s) {
+  StorePendingRows(f, s, kTileSize);
+}
+
+// Spreads the pending tile's rows over the next tile's n bin entries, visited twice (the
+// visibility and the shading pass): `rows_per` rows every `step` entries, an integer
+// countdown per entry (StoreRowsDue), whatever is left stored after the passes.
+inline void SchedulePendingRows(TileScratch& s, std::size_t n) {
+  detail::PendingStore& p = s.pending;
+  if (p.from == nullptr || n == 0) return;  // no entries: all stored after the passes
+  const std::size_t rows = static_cast<std::size_t>(p.y1 - p.y0 + 1), visits = 2 * n;
+  p.step = visits >= rows ? static_cast<int>(visits / rows) : 1;
+  p.rows_per = visits >= rows ? 1 : static_cast<int>((rows + visits - 1) / visits);
+  p.countdown = p.step;
+}
+inline void StoreRowsDue(const detail::Frame& f, TileScratch& s) {
+  detail::PendingStore& p = s.pending;
+  if (p.from == nullptr || --p.countdown > 0) return;
+  p.countdown = p.step;
+  StorePendingRows(f, s, p.rows_per);
+}
+
 // Asks for the set-up record (two cache lines) of the bin's triangle `ahead` entries on,
 // and, for the shading pass, its attributes: a bin of a large mesh lists triangles from
 // all over the record array, each read once per pass.
@@ -161,8 +261,10 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
   const auto near_plane = hn::Set(d, f.near_plane), far_plane = hn::Set(d, f.far_plane);
   s.spans.clear();
   s.span_start.clear();
+  SchedulePendingRows(s, bin.size());
   std::size_t entry = 0;
   for (const std::uint32_t index : bin) {
+    StoreRowsDue(f, s);
     PrefetchEntry(f, bin, entry++, false);
     const Triangle& tri = f.triangles[index];
     const auto id = hn::Set(du, tri.id + 1);
@@ -225,6 +327,7 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
   std::uint32_t queued_draw = 0;
   std::size_t entry = 0;  // the bin entry: its spans are the visibility pass's
   for (const std::uint32_t index : bin) {
+    StoreRowsDue(f, s);
     PrefetchEntry(f, bin, entry, true);
     const Triangle& tri = f.triangles[index];
     const std::uint32_t first_span = s.span_start[entry], last_span = s.span_start[entry + 1];
@@ -314,67 +417,6 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
   if (s.queued > 0) FlushQueue(f.draws[queued_draw], s);
 }
 
-// Writes every channel of the tile's pixels: colour where covered, the background elsewhere
-// (so an image can be reused from frame to frame, render_into). The image is planar like the
-// tile's buffers, so each row goes out as whole vectors per channel; the depth buffer is
-// already +inf wherever no triangle won (VisibilityPass writes depth and id together).
-// Where a row of the image starts on a whole vector (its channels are cache-line aligned,
-// model::Channel, so every row when the width is a multiple of the lanes), its whole vectors
-// are streamed (non-temporal stores: the 24 bytes a pixel of the frame are not read back, so
-// they need not be fetched into the cache first); the caller fences (FlushStream) before the
-// image is read.
-inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScratch& s,
-                      model::Image& image, detail::TileCounts& counts) {
-  using D = hn::ScalableTag<float>;
-  const D d;
-  const hn::RebindToUnsigned<D> du;
-  const int N = static_cast<int>(hn::Lanes(d));
-  const VF<D> background[3] = {hn::Set(d, f.background[0]), hn::Set(d, f.background[1]),
-                               hn::Set(d, f.background[2])};
-  const VF<D> one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-  float* out_rgb[3] = {image.r.data(), image.g.data(), image.b.data()};
-  const int width = r.x1 - r.x0 + 1;
-  std::size_t covered = 0, nonfinite = 0;
-  for (int y = r.y0; y <= r.y1; ++y) {
-    const std::size_t row = r.local(r.x0, y), out_row = image.index(r.x0, y);
-    const bool streamed = out_row % static_cast<std::size_t>(N) == 0;  // whole vectors aligned
-    for (int x = 0; x < width; x += N) {
-      const std::size_t i = row + static_cast<std::size_t>(x);
-      const std::size_t o = out_row + static_cast<std::size_t>(x);
-      const auto id = hn::LoadU(du, s.id + i);
-      const auto hit = hn::RebindMask(d, hn::Ne(id, hn::Zero(du)));
-      VF<D> rgb[3];
-      for (int c = 0; c < 3; ++c) rgb[c] = hn::IfThenElse(hit, hn::LoadU(d, s.rgb[c] + i), background[c]);
-      const VF<D> depth = hn::LoadU(d, s.depth + i);
-      const VF<D> coverage = hn::IfThenElse(hit, one, zero);
-      const auto finite =
-          hn::And(hn::IsFinite(rgb[0]), hn::And(hn::IsFinite(rgb[1]), hn::IsFinite(rgb[2])));
-      if (x + N <= width) {
-        auto put = [streamed](auto v, auto tag, auto* to) {
-          if (streamed) hn::Stream(v, tag, to);
-          else hn::StoreU(v, tag, to);
-        };
-        for (int c = 0; c < 3; ++c) put(rgb[c], d, out_rgb[c] + o);
-        put(coverage, d, image.coverage.data() + o);
-        put(id, du, image.id.data() + o);
-        put(depth, d, image.depth.data() + o);
-        covered += hn::CountTrue(d, hit);
-        nonfinite += hn::CountTrue(d, hn::AndNot(finite, hit));
-      } else {  // the row's last, partial vector
-        const auto tail = hn::FirstN(d, static_cast<std::size_t>(width - x));
-        for (int c = 0; c < 3; ++c) hn::BlendedStore(rgb[c], tail, d, out_rgb[c] + o);
-        hn::BlendedStore(coverage, tail, d, image.coverage.data() + o);
-        hn::BlendedStore(id, hn::RebindMask(du, tail), du, image.id.data() + o);
-        hn::BlendedStore(depth, tail, d, image.depth.data() + o);
-        covered += hn::CountTrue(d, hn::And(hit, tail));
-        nonfinite += hn::CountTrue(d, hn::And(hn::AndNot(finite, hit), tail));
-      }
-    }
-  }
-  counts.covered += covered;
-  counts.nonfinite += nonfinite;
-}
-
 inline TileRect TileRectOf(const detail::Frame& f, int tile) {
   const int tx = tile % f.tiles_x, ty = tile / f.tiles_x;
   return {tx * kTileSize, ty * kTileSize, std::min(f.width, (tx + 1) * kTileSize) - 1,
@@ -387,7 +429,9 @@ inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::
   const detail::Frame::Bin bin = f.bin(tile);
   VisibilityPass(f, bin, r, s);
   ShadingPass(f, bin, r, s);
-  StoreTile(f, r, s, image, counts);
+  StorePendingTile(f, s);  // the previous tile's last rows
+  s.pending = {&s.buffers[s.current], r.x0, r.y0, r.x1, r.y1, r.y0, &image, &counts};
+  s.swap_buffers();
 }
 
 // One tile pass alone (benchmarks): the visibility pass; the visibility and shading passes

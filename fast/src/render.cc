@@ -71,6 +71,7 @@ detail::TileCounts ForEachTile(detail::Workspace& w, const Tile& tile) {
     detail::TileScratch& s = *w.scratch.local();
     detail::TileCounts here;
     for (int t = r.begin(); t != r.end(); ++t) tile(t, s, here);
+    StorePendingTile(f, s);  // the range's last tile (RenderTile leaves it pending)
     hwy::FlushStream();
     covered.fetch_add(here.covered, std::memory_order_relaxed);
     nonfinite.fetch_add(here.nonfinite, std::memory_order_relaxed);

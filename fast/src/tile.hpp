@@ -1,9 +1,12 @@
-// Per-thread scratch of one tile: depth and id buffers (pass 1), colour (pass 2), and the
-// queue of surface points waiting for the per-pixel shading kernel (plain data); and the
-// Workspace a Renderer keeps between frames.
+// Per-thread scratch of one tile: depth and id buffers (pass 1), colour (pass 2), twice (the
+// previous tile's are stored into the image while the next tile's passes run), and the queue
+// of surface points waiting for the per-pixel shading kernel (plain data); and the Workspace
+// a Renderer keeps between frames.
 #pragma once
 
 #include "frame.hpp"
+
+#include "shadeproof/model/image.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 
@@ -30,10 +33,40 @@ struct SpanRow {
   std::int32_t y, lo, hi;
 };
 
-struct alignas(64) TileScratch {
+struct TileCounts {
+  std::uint64_t covered = 0;
+  std::uint64_t nonfinite = 0;
+};
+
+// A tile's pixels as its passes form them: depth and id (pass 1), colour (pass 2).
+struct alignas(64) TileBuffers {
   float depth[kTilePixels + kPad];
   std::uint32_t id[kTilePixels + kPad];  // primitive id + 1, 0 = none
   float rgb[3][kTilePixels + kPad];
+};
+
+// A finished tile whose rows are still to be stored into the image: stored a few rows at a
+// time between the next tile's triangles, so that the writes drain to memory while the
+// processor computes. Stored in one go after each tile, the 24 bytes a pixel of a 1080p frame
+// (50 MB) cost scene (a) with one light ~1 ms of its ~4.5 (measured with the store left out:
+// 3.5); spread so, its frame went 4.13 → 3.88 ms (2 threads), scene (b) unchanged.
+struct PendingStore {
+  const TileBuffers* from = nullptr;  // none pending
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the tile's pixels
+  int next = 0;                       // its next row to store, y0 ≤ next ≤ y1 + 1
+  model::Image* image = nullptr;
+  TileCounts* counts = nullptr;
+  int step = 1, rows_per = 1, countdown = 1;  // rows_per rows every step bin entries
+};
+
+struct alignas(64) TileScratch {
+  TileBuffers buffers[2];
+  // The buffers of the tile being rendered: buffers[current] (the other one may be pending).
+  int current = 0;
+  float* depth = buffers[0].depth;
+  std::uint32_t* id = buffers[0].id;
+  float* rgb[3] = {buffers[0].rgb[0], buffers[0].rgb[1], buffers[0].rgb[2]};
+  PendingStore pending;
   float queue_in[9][kQueueSize + kPad];  // anchor P0, N, offset P − P0 of the queued points
   float queue_out[3][kQueueSize + kPad];
   std::int32_t queue_pixel[kQueueSize + kPad];
@@ -52,15 +85,21 @@ struct alignas(64) TileScratch {
       for (float& v : row) v = 0.0f;
     for (auto& v : queue_pixel) v = 0;
   }
+  TileScratch(const TileScratch&) = delete;
+  TileScratch& operator=(const TileScratch&) = delete;
+
+  // The other buffers become the current ones.
+  void swap_buffers() {
+    current ^= 1;
+    TileBuffers& b = buffers[current];
+    depth = b.depth;
+    id = b.id;
+    for (int c = 0; c < 3; ++c) rgb[c] = b.rgb[c];
+  }
 };
 
 // A tile pass run alone (Backend::tile_pass, for benchmarks).
 enum class TilePass { visibility, visibility_and_shading, store };
-
-struct TileCounts {
-  std::uint64_t covered = 0;
-  std::uint64_t nonfinite = 0;
-};
 
 // What a Renderer keeps from frame to frame: the frame's vectors (cleared, never shrunk) and
 // one tile scratch per worker thread, so that a repeated frame allocates nothing and takes no
