@@ -212,7 +212,7 @@ inline void StorePendingRows(const detail::Frame& f, TileScratch& s, int rows) {
   detail::PendingStore& p = s.pending;
   if (p.from == nullptr) return;
   const int end = p.y1 + 1 - p.next <= rows ? p.y1 + 1 : p.next + rows;
-  StoreRows(f, TileRect{p.x0, p.y0, p.x1, p.y1}, *p.from, p.next, end - 1, *p.image, *p.counts);
+  StoreRows(f, TileRect{p.x0, p.y0, p.x1, p.y1}, *p.from, p.next, end - 1, *p.image, p.counts);
   p.next = end;
   if (end > p.y1) p.from = nullptr;
 }
@@ -423,14 +423,18 @@ inline TileRect TileRectOf(const detail::Frame& f, int tile) {
           std::min(f.height, (ty + 1) * kTileSize) - 1};
 }
 
-inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::Image& image,
-                       detail::TileCounts& counts) {
+// A tile's passes, the previous tile of this scratch stored meanwhile; the tile itself is left
+// pending (ForEachTile stores the last one).
+inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::Image& image) {
   const TileRect r = TileRectOf(f, tile);
   const detail::Frame::Bin bin = f.bin(tile);
   VisibilityPass(f, bin, r, s);
   ShadingPass(f, bin, r, s);
   StorePendingTile(f, s);  // the previous tile's last rows
-  s.pending = {&s.buffers[s.current], r.x0, r.y0, r.x1, r.y1, r.y0, &image, &counts};
+  detail::PendingStore& p = s.pending;
+  p.from = &s.buffers[s.current];
+  p.x0 = r.x0, p.y0 = r.y0, p.x1 = r.x1, p.y1 = r.y1, p.next = r.y0;
+  p.image = &image;
   s.swap_buffers();
 }
 

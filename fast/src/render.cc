@@ -60,8 +60,10 @@ void LightVertices(detail::Frame& f) {
 
 // Calls tile(t, scratch, counts) for every tile t of the workspace's frame, in parallel (in
 // the caller's task arena), each range of tiles with its thread's scratch and its own counts,
-// then fences the streamed stores before the image is read. The counts are integer sums, the
-// same in any order: each range adds its own to the returned total (nothing allocated).
+// then stores the tiles the scratches left pending (RenderTile) and fences the streamed
+// stores before the image is read. The counts are integer sums, the same in any order: each
+// range adds its own to the returned total, and so does each scratch's pending store
+// (nothing allocated).
 template <class Tile>
 detail::TileCounts ForEachTile(detail::Workspace& w, const Tile& tile) {
   const detail::Frame& f = w.frame;
@@ -71,7 +73,6 @@ detail::TileCounts ForEachTile(detail::Workspace& w, const Tile& tile) {
     detail::TileScratch& s = *w.scratch.local();
     detail::TileCounts here;
     for (int t = r.begin(); t != r.end(); ++t) tile(t, s, here);
-    StorePendingTile(f, s);  // the range's last tile (RenderTile leaves it pending)
     hwy::FlushStream();
     covered.fetch_add(here.covered, std::memory_order_relaxed);
     nonfinite.fetch_add(here.nonfinite, std::memory_order_relaxed);
@@ -79,15 +80,23 @@ detail::TileCounts ForEachTile(detail::Workspace& w, const Tile& tile) {
   detail::TileCounts total;
   total.covered = covered.load();
   total.nonfinite = nonfinite.load();
+  for (auto& scratch : w.scratch) {  // each thread's last tile, here on this one
+    StorePendingTile(f, *scratch);
+    detail::PendingStore& p = scratch->pending;
+    total.covered += p.counts.covered;
+    total.nonfinite += p.counts.nonfinite;
+    p.counts = {};
+  }
+  hwy::FlushStream();
   return total;
 }
 
 // Each tile's pixels depend only on its bin, so the image is identical for any thread count.
 void RenderTiles(detail::Workspace& w, model::Image& image, detail::TileCounts* counts) {
-  const detail::TileCounts total = ForEachTile(w, [&](int t, detail::TileScratch& s,
-                                                      detail::TileCounts& here) {
-    RenderTile(w.frame, t, s, image, here);
-  });
+  const detail::TileCounts total =
+      ForEachTile(w, [&](int t, detail::TileScratch& s, detail::TileCounts&) {
+        RenderTile(w.frame, t, s, image);  // its pixels counted by the scratch's pending store
+      });
   counts->covered += total.covered;
   counts->nonfinite += total.nonfinite;
 }

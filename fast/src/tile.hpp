@@ -55,8 +55,11 @@ struct PendingStore {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the tile's pixels
   int next = 0;                       // its next row to store, y0 ≤ next ≤ y1 + 1
   model::Image* image = nullptr;
-  TileCounts* counts = nullptr;
   int step = 1, rows_per = 1, countdown = 1;  // rows_per rows every step bin entries
+  // The rows stored so far: a thread's last tile stays pending from one range of tiles to
+  // the next one it takes (ranges are often a single tile), and after its last range until
+  // the tiles are done (ForEachTile), so the counts are collected there.
+  TileCounts counts;
 };
 
 struct alignas(64) TileScratch {

@@ -5,6 +5,7 @@
 #include "shadeproof/model/errors.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -318,6 +319,63 @@ TEST_P(RasterTest, ReusedRendererGivesFreshImages) {
 }
 
 SHADEPROOF_INSTANTIATE_FOR_TARGETS(RasterTest);
+
+// The store runs behind the tile passes (a thread's finished tile goes to the image a few rows
+// at a time while its next tile is rendered): every row of every tile must still arrive, once
+// — partial tiles at the right and bottom, rows that start off a vector boundary (width 200),
+// tiles that no triangle touches (the strip covers tile columns 0 and 1 only), the last tile
+// of each thread's range.
+TEST_P(RasterTest, EveryTileRowReachesTheImage) {
+  constexpr int kImage = 200, kStrip = 70, kCellsX = 10, kCellsY = 40;
+  model::Scene s = square_view_scene(kImage);
+  s.background = {0.125, 0.25, 0.375};
+  model::Material m;
+  m.emission = {0.75, 0.5, 0.25};
+  s.materials.push_back(m);
+  std::vector<Vec3> p;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  for (int y = 0; y <= kCellsY; ++y)
+    for (int x = 0; x <= kCellsX; ++x)
+      p.push_back(world_at_screen(kStrip * x / static_cast<double>(kCellsX),
+                                  kImage * y / static_cast<double>(kCellsY), kImage));
+  auto at = [&](int x, int y) { return static_cast<std::uint32_t>(y * (kCellsX + 1) + x); };
+  for (int y = 0; y < kCellsY; ++y)
+    for (int x = 0; x < kCellsX; ++x) {
+      tris.push_back({at(x, y), at(x, y + 1), at(x + 1, y)});
+      tris.push_back({at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)});
+    }
+  const auto triangles = static_cast<std::uint32_t>(tris.size());
+  s.objects.push_back(mesh_object(p, tris, model::Shading::flat));
+  for (int threads : {1, 2}) {
+    Options o = options();
+    o.threads = threads;
+    const model::Image image = render(s, o);
+    ASSERT_EQ(image.pixel_count(), static_cast<std::size_t>(kImage) * kImage);
+    for (int y = 0; y < kImage; ++y)
+      for (int x = 0; x < kImage; ++x) {
+        const std::size_t i = image.index(x, y);
+        const bool inside = x < kStrip;  // centres x + 0.5 on either side of the strip's edge
+        const auto where = ::testing::Message() << "pixel (" << x << ", " << y << ") on "
+                                                << threads << " thread(s)";
+        if (inside) {
+          ASSERT_GE(image.id[i], 1u) << where;
+          ASSERT_LE(image.id[i], triangles) << where;
+          ASSERT_EQ(image.coverage[i], 1.0f) << where;
+          ASSERT_EQ(image.r[i], 0.75f) << where;
+          ASSERT_EQ(image.g[i], 0.5f) << where;
+          ASSERT_EQ(image.b[i], 0.25f) << where;
+          ASSERT_NEAR(image.depth[i], 1.0f, 1e-6f) << where;  // the plane z = 0, 1 from the eye
+        } else {
+          ASSERT_EQ(image.id[i], 0u) << where;
+          ASSERT_EQ(image.coverage[i], 0.0f) << where;
+          ASSERT_EQ(image.r[i], 0.125f) << where;
+          ASSERT_EQ(image.g[i], 0.25f) << where;
+          ASSERT_EQ(image.b[i], 0.375f) << where;
+          ASSERT_EQ(image.depth[i], std::numeric_limits<float>::infinity()) << where;
+        }
+      }
+  }
+}
 
 TEST(NotExpressible, AnalyticSphereAndTraceAreRefused) {
   model::Scene s = flat_white_scene();
