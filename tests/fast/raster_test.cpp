@@ -231,22 +231,27 @@ TEST_P(RasterTest, ThreadCountDoesNotChangePixels) {
   EXPECT_GT(covered(a).size(), 1000u);
 }
 
-// A grid of two triangles per cell over the whole of square_view_scene(size), z = 0.
-std::pair<std::vector<Vec3>, std::vector<std::array<std::uint32_t, 3>>> screen_grid(int cells,
-                                                                                 int size) {
+// A grid of two triangles per cell, cells_x × cells_y cells over the screen rectangle
+// [0, width] × [0, height] of square_view_scene(size), z = 0.
+std::pair<std::vector<Vec3>, std::vector<std::array<std::uint32_t, 3>>> screen_grid(
+    int cells_x, int cells_y, double width, double height, int size) {
   std::vector<Vec3> p;
   std::vector<std::array<std::uint32_t, 3>> tris;
-  for (int y = 0; y <= cells; ++y)
-    for (int x = 0; x <= cells; ++x)
-      p.push_back(world_at_screen(size * x / static_cast<double>(cells),
-                                  size * y / static_cast<double>(cells), size));
-  auto at = [&](int x, int y) { return static_cast<std::uint32_t>(y * (cells + 1) + x); };
-  for (int y = 0; y < cells; ++y)
-    for (int x = 0; x < cells; ++x) {
+  for (int y = 0; y <= cells_y; ++y)
+    for (int x = 0; x <= cells_x; ++x)
+      p.push_back(world_at_screen(width * x / cells_x, height * y / cells_y, size));
+  auto at = [&](int x, int y) { return static_cast<std::uint32_t>(y * (cells_x + 1) + x); };
+  for (int y = 0; y < cells_y; ++y)
+    for (int x = 0; x < cells_x; ++x) {
       tris.push_back({at(x, y), at(x, y + 1), at(x + 1, y)});
       tris.push_back({at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)});
     }
   return {p, tris};
+}
+// Over the whole of square_view_scene(size).
+std::pair<std::vector<Vec3>, std::vector<std::array<std::uint32_t, 3>>> screen_grid(int cells,
+                                                                                 int size) {
+  return screen_grid(cells, cells, size, size, size);
 }
 
 // Set-up and binning run in parallel over chunks of thousands of triangles; bins must still
@@ -332,18 +337,7 @@ TEST_P(RasterTest, EveryTileRowReachesTheImage) {
   model::Material m;
   m.emission = {0.75, 0.5, 0.25};
   s.materials.push_back(m);
-  std::vector<Vec3> p;
-  std::vector<std::array<std::uint32_t, 3>> tris;
-  for (int y = 0; y <= kCellsY; ++y)
-    for (int x = 0; x <= kCellsX; ++x)
-      p.push_back(world_at_screen(kStrip * x / static_cast<double>(kCellsX),
-                                  kImage * y / static_cast<double>(kCellsY), kImage));
-  auto at = [&](int x, int y) { return static_cast<std::uint32_t>(y * (kCellsX + 1) + x); };
-  for (int y = 0; y < kCellsY; ++y)
-    for (int x = 0; x < kCellsX; ++x) {
-      tris.push_back({at(x, y), at(x, y + 1), at(x + 1, y)});
-      tris.push_back({at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)});
-    }
+  auto [p, tris] = screen_grid(kCellsX, kCellsY, kStrip, kImage, kImage);
   const auto triangles = static_cast<std::uint32_t>(tris.size());
   s.objects.push_back(mesh_object(p, tris, model::Shading::flat));
   for (int threads : {1, 2}) {
