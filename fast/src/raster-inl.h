@@ -140,9 +140,9 @@ HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScrat
 
 // Writes every channel of rows [ya, yb] of the tile r from its buffers b: colour where
 // covered, the background elsewhere (so an image can be reused from frame to frame,
-// render_into). The image is planar like the
-// tile's buffers, so each row goes out as whole vectors per channel; the depth buffer is
-// already +inf wherever no triangle won (VisibilityPass writes depth and id together).
+// render_into). The image is planar like the tile's buffers, so each row goes out as whole
+// vectors per channel; the depth buffer is already +inf wherever no triangle won
+// (VisibilityPass writes depth and id together).
 // Where a row of the image starts on a whole vector (its channels are cache-line aligned,
 // model::Channel, so every row when the width is a multiple of the lanes), its whole vectors
 // are streamed (non-temporal stores: the 24 bytes a pixel of the frame are not read back, so
