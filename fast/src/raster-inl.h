@@ -203,7 +203,7 @@ inline void StoreRows(const detail::Frame& f, const TileRect& r, const detail::T
 // The tile the scratch's current buffers hold, whole.
 inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScratch& s,
                       model::Image& image, detail::TileCounts& counts) {
-  StoreRows(f, r, s.buffers[s.current], r.y0, r.y1, image, counts);
+  StoreRows(f, r, *s.tile, r.y0, r.y1, image, counts);
 }
 
 // The pending tile's next `rows` rows (or as many as are left), then none is pending if none
@@ -253,10 +253,11 @@ inline void PrefetchEntry(const detail::Frame& f, const detail::Frame::Bin& bin,
 
 inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin,
                            const TileRect& r, TileScratch& s) {
+  detail::TileBuffers& buf = *s.tile;
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
-  std::fill(s.depth, s.depth + detail::kTilePixels, std::numeric_limits<float>::infinity());
-  std::fill(s.id, s.id + detail::kTilePixels, 0u);
+  std::fill(buf.depth, buf.depth + detail::kTilePixels, std::numeric_limits<float>::infinity());
+  std::fill(buf.id, buf.id + detail::kTilePixels, 0u);
   const auto one = hn::Set(d, 1.0f);
   const auto near_plane = hn::Set(d, f.near_plane), far_plane = hn::Set(d, f.far_plane);
   s.spans.clear();
@@ -276,11 +277,11 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
       ForEachVectorOfSpan(d, row, [&](int x, auto dx, auto in_span) {
         // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
         const auto w = hn::Div(one, PlaneAt(q_row, dx));
-        float* z = s.depth + r.local(x, y);
+        float* z = buf.depth + r.local(x, y);
         const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
                                hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
         hn::BlendedStore(w, m, d, z);
-        hn::BlendedStore(id, hn::RebindMask(du, m), du, s.id + r.local(x, y));
+        hn::BlendedStore(id, hn::RebindMask(du, m), du, buf.id + r.local(x, y));
       });
     });
   }
@@ -288,6 +289,7 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
 }
 
 inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
+  detail::TileBuffers& buf = *s.tile;
   if (s.queued == 0) return;
   const hn::ScalableTag<float> d;
   const std::size_t N = hn::Lanes(d);
@@ -304,12 +306,12 @@ inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
       const auto lanes = hn::FirstN(d, run.count);
       for (int c = 0; c < 3; ++c)
         hn::BlendedStore(hn::LoadU(d, s.queue_out[c] + run.first), lanes, d,
-                         s.rgb[c] + run.pixel);
+                         buf.rgb[c] + run.pixel);
       continue;
     }
     for (std::size_t k = run.first; k < run.first + run.count; ++k) {
       const auto pixel = static_cast<std::size_t>(s.queue_pixel[k]);
-      for (int c = 0; c < 3; ++c) s.rgb[c][pixel] = s.queue_out[c][k];
+      for (int c = 0; c < 3; ++c) buf.rgb[c][pixel] = s.queue_out[c][k];
     }
   }
   s.queued = 0;
@@ -318,6 +320,7 @@ inline void FlushQueue(const detail::Draw& draw, TileScratch& s) {
 
 inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
                         const TileRect& r, TileScratch& s) {
+  detail::TileBuffers& buf = *s.tile;
   using D = hn::ScalableTag<float>;
   const D d;
   const hn::RebindToUnsigned<D> du;
@@ -355,7 +358,7 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
       ForEachVectorOfSpan(d, row, [&](int x, VF<D> dx, auto in_span) {
         const std::size_t pixel = r.local(x, y);
         const auto m = hn::And(in_span,
-                               hn::RebindMask(d, hn::Eq(hn::LoadU(du, s.id + pixel), id)));
+                               hn::RebindMask(d, hn::Eq(hn::LoadU(du, buf.id + pixel), id)));
         if (hn::AllFalse(d, m)) return;
         // The weights b'_i: screen b_i, or perspective (b_i/w_i)/Σ_j(b_j/w_j).
         VF<D> b[3];
@@ -365,7 +368,7 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
           // w = 1/q_sum as the visibility pass formed it (the same PlaneAt and division, so
           // the same bits) is the depth the pixels this triangle won hold.
           PerspectiveWeightsFromDepth(PlaneAt(planes[0], dx), PlaneAt(planes[1], dx),
-                                      PlaneAt(planes[2], dx), hn::LoadU(d, s.depth + pixel), b);
+                                      PlaneAt(planes[2], dx), hn::LoadU(d, buf.depth + pixel), b);
         }
         auto lerp = [&](const float* v, int stride) {  // Σ b'_i·v_i
           return BarycentricLerp<D>(b[0], b[1], b[2], hn::Set(d, v[0]), hn::Set(d, v[stride]),
@@ -373,10 +376,11 @@ inline void ShadingPass(const detail::Frame& f, const detail::Frame::Bin& bin,
         };
         switch (draw.shading) {
           case model::Shading::flat:
-            for (int c = 0; c < 3; ++c) hn::BlendedStore(hn::Set(d, a[c]), m, d, s.rgb[c] + pixel);
+            for (int c = 0; c < 3; ++c)
+              hn::BlendedStore(hn::Set(d, a[c]), m, d, buf.rgb[c] + pixel);
             return;
           case model::Shading::gouraud:
-            for (int c = 0; c < 3; ++c) hn::BlendedStore(lerp(a + c, 3), m, d, s.rgb[c] + pixel);
+            for (int c = 0; c < 3; ++c) hn::BlendedStore(lerp(a + c, 3), m, d, buf.rgb[c] + pixel);
             return;
           case model::Shading::phong: {
             // The point as the anchor fl(P0) plus the offset (P0 − fl(P0)) + b1·e1 + b2·e2
@@ -432,7 +436,7 @@ inline void RenderTile(const detail::Frame& f, int tile, TileScratch& s, model::
   ShadingPass(f, bin, r, s);
   StorePendingTile(f, s);  // the previous tile's last rows
   detail::PendingStore& p = s.pending;
-  p.from = &s.buffers[s.current];
+  p.from = s.tile;
   p.x0 = r.x0, p.y0 = r.y0, p.x1 = r.x1, p.y1 = r.y1, p.next = r.y0;
   p.image = &image;
   s.swap_buffers();

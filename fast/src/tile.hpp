@@ -49,7 +49,7 @@ struct alignas(64) TileBuffers {
 // time between the next tile's triangles, so that the writes drain to memory while the
 // processor computes. Stored in one go after each tile, the 24 bytes a pixel of a 1080p frame
 // (50 MB) cost scene (a) with one light ~1 ms of its ~4.5 (measured with the store left out:
-// 3.5); spread so, its frame went 4.13 → 3.88 ms (2 threads), scene (b) unchanged.
+// 3.5); spread so, its frame went 4.13–4.17 → 3.81–3.89 ms (2 threads), scene (b) unchanged.
 struct PendingStore {
   const TileBuffers* from = nullptr;  // none pending
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the tile's pixels
@@ -64,11 +64,7 @@ struct PendingStore {
 
 struct alignas(64) TileScratch {
   TileBuffers buffers[2];
-  // The buffers of the tile being rendered: buffers[current] (the other one may be pending).
-  int current = 0;
-  float* depth = buffers[0].depth;
-  std::uint32_t* id = buffers[0].id;
-  float* rgb[3] = {buffers[0].rgb[0], buffers[0].rgb[1], buffers[0].rgb[2]};
+  TileBuffers* tile = &buffers[0];  // the tile being rendered's (the other may be pending)
   PendingStore pending;
   float queue_in[9][kQueueSize + kPad];  // anchor P0, N, offset P − P0 of the queued points
   float queue_out[3][kQueueSize + kPad];
@@ -91,14 +87,8 @@ struct alignas(64) TileScratch {
   TileScratch(const TileScratch&) = delete;
   TileScratch& operator=(const TileScratch&) = delete;
 
-  // The other buffers become the current ones.
-  void swap_buffers() {
-    current ^= 1;
-    TileBuffers& b = buffers[current];
-    depth = b.depth;
-    id = b.id;
-    for (int c = 0; c < 3; ++c) rgb[c] = b.rgb[c];
-  }
+  // The other buffers become the tile's.
+  void swap_buffers() { tile = tile == &buffers[0] ? &buffers[1] : &buffers[0]; }
 };
 
 // A tile pass run alone (Backend::tile_pass, for benchmarks).
