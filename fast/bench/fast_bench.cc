@@ -175,8 +175,11 @@ void BM_ModeRatio(benchmark::State& state, const model::Scene& scene) {
 // colours zeroed, not lit).
 void set_up(const model::Scene& scene, detail::Frame& f) {
   detail::prepare_frame(scene, Mode::accurate, f);
-  for (auto& d : f.draws) d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
-  detail::setup_triangles(f);
+  for (auto& d : f.draws) {
+    d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
+    d.colours_finite = true;
+  }
+  detail::setup_triangles(f, detail::dispatched_backend().set_up_batch);
   detail::bin_triangles(f);
 }
 
@@ -227,7 +230,7 @@ void BM_TilePass(benchmark::State& state, const model::Scene& scene, detail::Til
   arena.execute([&] {
     detail::prepare_frame(scene, Mode::fast, w.frame);
     b.light_vertices(w.frame);
-    detail::setup_triangles(w.frame);
+    detail::setup_triangles(w.frame, detail::dispatched_backend().set_up_batch);
     detail::bin_triangles(w.frame);
     image.resize(w.frame.width, w.frame.height);
     b.tile_pass(w, image, detail::TilePass::visibility_and_shading);  // warm-up

@@ -16,6 +16,8 @@ struct Backend {
   const char* name;  // Highway's target name, e.g. "AVX3"
   // Per-vertex (Gouraud) and per-face (flat) lighting, SIMD over the vertices.
   void (*light_vertices)(Frame& frame);
+  // Triangle set-up of a batch, SIMD across the triangles (setup-inl.h).
+  SetUpBatchFn set_up_batch;
   // Rasterize, shade and store every tile of the workspace's frame, in parallel (in the
   // caller's task arena), with the workspace's per-thread scratch.
   void (*render_tiles)(Workspace& workspace, model::Image& image, TileCounts* counts);

@@ -91,6 +91,7 @@ struct Draw {
   bool per_corner = false;
   std::vector<model::Vec3> positions;  // world position per mesh vertex
   std::vector<std::array<float, 3>> vertex_colors;  // gouraud: per vertex; flat: per triangle
+  bool colours_finite = false;  // every channel of vertex_colors is finite (LightVertices)
 };
 
 // A screen-space sub-triangle after clipping, snapping, culling and orientation (A < 0).
@@ -129,6 +130,20 @@ struct ProjectedVertex {
   std::int32_t X = 0, Y = 0;
   bool behind = false;   // w < near: its triangles are clipped and re-projected
   bool outside = false;  // snapped outside the guard band (or NaN)
+};
+
+// A batch of the SIMD triangle set-up (setup-inl.h): lane k is the batch's k-th triangle.
+inline constexpr int kSetupBatch = 16;  // triangles per batch (whole vectors on every target)
+struct SetupBatch {
+  // The lane's Triangle as 16 little-endian words (q, then the integer fields two to a word;
+  // the attribute offset, left 0 in word 15, is the caller's) and its TileBox as 2.
+  alignas(64) std::uint64_t word[16][kSetupBatch];
+  alignas(64) std::uint64_t box[2][kSetupBatch];
+  std::uint32_t clipped;  // lanes with a vertex behind the near plane: left to the scalar path
+  std::uint32_t emitted;  // lanes that produce a triangle
+  std::uint32_t swapped;  // lanes whose corners 1 and 2 were exchanged (orientation)
+  std::uint32_t triangles;  // lanes not clipped (the scalar path counts the others)
+  std::uint32_t culled, zero_area, dropped;  // counted over the lanes not clipped
 };
 
 struct Counters {
@@ -197,8 +212,15 @@ model::Vec3 face_normal(const model::Vec3& p0, const model::Vec3& p1, const mode
 // normals.cpp: the lecture's vertex normals n = Σnᵢ/|Σnᵢ| (average, area, angle weights).
 std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_positions,
                                         const model::Mesh& mesh, model::VertexWeighting w);
-// triangle_setup.cpp: clip, project, snap, cull, orient, planes and attributes.
-void setup_triangles(Frame& frame);
+// setup-inl.h, one per target: SetupBatch for triangles [first, first + n) of draw `draw`
+// (n ≤ kSetupBatch), their vertices at `projected`.
+using SetUpBatchFn = void (*)(const Frame& frame, std::uint32_t draw,
+                              const ProjectedVertex* projected, std::uint32_t first, int n,
+                              SetupBatch& out);
+// triangle_setup.cpp: clip, project, snap, cull, orient, planes and attributes; the triangles
+// with no vertex behind the near plane by `batch` (a target's SIMD set-up), or all of them
+// one by one when it is null (the same bits either way).
+void setup_triangles(Frame& frame, SetUpBatchFn batch);
 // binning.cpp
 void bin_triangles(Frame& frame);
 

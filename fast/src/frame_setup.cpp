@@ -202,6 +202,7 @@ void prepare_frame(const model::Scene& scene, Mode mode, Frame& f) {
     Draw& draw = f.draws[i];
     draw.object = &object;
     draw.per_corner = false;
+    draw.colours_finite = false;  // until LightVertices has checked them
     draw.shading = object.shading;
     draw.screen_interpolation = object.interpolation == model::Interpolation::screen;
     draw.first_id = model::first_primitive_id(scene, i);

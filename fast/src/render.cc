@@ -9,6 +9,7 @@
 #include "hwy/highway.h"
 #include "backend.hpp"
 #include "raster-inl.h"
+#include "setup-inl.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -36,6 +37,7 @@ void LightVertices(detail::Frame& f) {
     soa.resize(9 * padded);
     draw.vertex_colors.resize(n);
     const auto kernel = SelectKernel(draw.key);
+    std::atomic<bool> nonfinite{false};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (padded + kBlock - 1) / kBlock),
                       [&](const tbb::blocked_range<std::size_t>& blocks) {
       for (std::size_t block = blocks.begin(); block != blocks.end(); ++block) {
@@ -51,10 +53,17 @@ void LightVertices(detail::Frame& f) {
         for (int k = 0; k < 6; ++k) in[k] = soa.data() + k * padded + first;
         for (int k = 0; k < 3; ++k) out[k] = soa.data() + (6 + k) * padded + first;
         kernel(draw.params, last - first, in, out);
+        const hn::ScalableTag<float> df;
+        auto finite = hn::FirstN(df, N);
+        for (std::size_t v = 0; v < last - first; v += N)
+          for (const float* channel : out)
+            finite = hn::And(finite, hn::IsFinite(hn::LoadU(df, channel + v)));
+        if (!hn::AllTrue(df, finite)) nonfinite.store(true, std::memory_order_relaxed);
         for (std::size_t v = first; v < std::min(last, n); ++v)
           draw.vertex_colors[v] = {out[0][v - first], out[1][v - first], out[2][v - first]};
       }
     });
+    draw.colours_finite = !nonfinite.load();
   }
 }
 
@@ -136,7 +145,7 @@ int NarrowRowSpansInto(const Triangle& tri, int ya, int yb, int xa, int xb,
 
 const detail::Backend* GetBackend() {
   static const detail::Backend backend = {
-      hwy::TargetName(HWY_TARGET), &LightVertices,        &RenderTiles,
+      hwy::TargetName(HWY_TARGET), &LightVertices,        &SetUpBatch,           &RenderTiles,
       &TilePassAlone,              &ShadePointsWith,      &NarrowRowSpansInto,
       hn::Lanes(hn::ScalableTag<float>()),                &FmaPeakLoop};
   return &backend;

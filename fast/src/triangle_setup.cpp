@@ -10,6 +10,11 @@
 // Slots a chunk leaves unused are gaps with an empty tile box: binning lists them in no tile,
 // so nothing reads them. Nothing is allocated per triangle; the output vectors keep their
 // capacity.
+// A chunk goes through its triangles in batches of kSetupBatch, set up by the frame's target
+// SIMD across the triangles (setup-inl.h) up to their records' words; this file writes the
+// records, boxes and attributes of the lanes that produce a triangle, and sets up the lanes
+// with a vertex behind the near plane one by one (TriangleBuilder::add), in lane order. Both
+// give the same bits (tests/fast/setup_test.cpp).
 #include "clip.hpp"
 #include "frame.hpp"
 #include "span.hpp"
@@ -21,8 +26,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -50,77 +57,62 @@ std::int64_t last_pixel(std::int64_t hi) {
 
 // What a set-up triangle is made of before its perspective weights: the oriented snapped
 // corners, the covered pixel box, the ids and the top-left flags (frame.hpp's Triangle).
-// Held in 64 bits each: read back as 32-bit halves of one word, neighbouring 32-bit fields
-// would be loaded together, and a load spanning two stores waits for both to retire.
 struct TriangleFields {
   std::int64_t X[3], Y[3];
   std::int64_t x0, y0, x1, y1;
   std::int64_t id, draw, attr, top_left;
 };
 
+// Two 32-bit fields as one little-endian word: lo's and hi's low 32 bits.
+std::uint64_t word_of(std::int64_t lo, std::int64_t hi) {
+  return (static_cast<std::uint64_t>(lo) & 0xffffffffu) | (static_cast<std::uint64_t>(hi) << 32);
+}
+
 // The frame's triangles (128 bytes each, 64-byte aligned) outgrow the caches many times over
 // for a large mesh, and the tile passes read them back in another order: written with
 // non-temporal stores, whole cache lines go to memory without first being read from it (half
 // the set-up's memory traffic). The ordering is made visible by fence_streaming() before the
-// writing task ends.
-// The perspective weights q_i = b_i/w_i with b_i = E_jk/A (span.hpp's screen_barycentric):
-// 18 correctly rounded divisions, two to an instruction. Every 16-byte store is formed in
-// registers: a copy assembled on the stack would be read back in halves that the store buffer
-// cannot forward (a stall on each). The bits are those of
-// `t.q[i] = {b.ax / w_i, b.ay / w_i, b.c / w_i}` field by field; the padding is zero. `area`
-// is the oriented corners' doubled area A (< 0, exact).
-void store_triangle(const TriangleFields& t, std::int64_t area, const double w[3], Triangle& to) {
+// writing task ends. A triangle is its 16 words in order (word(k) for k = 0..15: the nine
+// perspective weights' bits, then the integer fields two to a word, as laid out in Triangle).
+template <class Word>
+void stream_triangle(const Word& word, Triangle& to) {
   static_assert(offsetof(Triangle, q) == 0 && offsetof(Triangle, X) == 72 &&
                 offsetof(Triangle, Y) == 84 && offsetof(Triangle, x0) == 96 &&
                 offsetof(Triangle, id) == 112 && offsetof(Triangle, draw) == 116 &&
                 offsetof(Triangle, attr) == 120 && offsetof(Triangle, top_left) == 124);
-  // b_i = E_jk/A: plane i is edge i + 1 (span.hpp's edge_plane).
-  double e[9];
-  for (int i = 0; i < 3; ++i) {
-    const Plane E = edge_plane(t.X, t.Y, i == 2 ? 0 : i + 1);
-    e[3 * i] = E.ax;
-    e[3 * i + 1] = E.ay;
-    e[3 * i + 2] = E.c;
-  }
-  const auto a = static_cast<double>(area);
-  const auto word = [](std::int64_t lo, std::int64_t hi) {  // lo's and hi's low 32 bits
-    return static_cast<std::int64_t>((static_cast<std::uint64_t>(lo) & 0xffffffffu) |
-                                     (static_cast<std::uint64_t>(hi) << 32));
-  };
 #if defined(__SSE2__)
-  const __m128d A = _mm_set1_pd(a);
-  const __m128d q0 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[1], e[0]), A), _mm_set1_pd(w[0]));
-  const __m128d q1 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[3], e[2]), A), _mm_set_pd(w[1], w[0]));
-  const __m128d q2 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[5], e[4]), A), _mm_set1_pd(w[1]));
-  const __m128d q3 = _mm_div_pd(_mm_div_pd(_mm_set_pd(e[7], e[6]), A), _mm_set1_pd(w[2]));
-  const __m128d q4 = _mm_div_pd(_mm_div_pd(_mm_set_pd(1.0, e[8]), A), _mm_set_pd(1.0, w[2]));
   auto* dst = reinterpret_cast<__m128i*>(&to);
-  _mm_stream_si128(dst + 0, _mm_castpd_si128(q0));
-  _mm_stream_si128(dst + 1, _mm_castpd_si128(q1));
-  _mm_stream_si128(dst + 2, _mm_castpd_si128(q2));
-  _mm_stream_si128(dst + 3, _mm_castpd_si128(q3));
-  _mm_stream_si128(dst + 4, _mm_unpacklo_epi64(_mm_castpd_si128(q4),
-                                               _mm_cvtsi64_si128(word(t.X[0], t.X[1]))));
-  _mm_stream_si128(dst + 5, _mm_set_epi64x(word(t.Y[1], t.Y[2]), word(t.X[2], t.Y[0])));
-  _mm_stream_si128(dst + 6, _mm_set_epi64x(word(t.x1, t.y1), word(t.x0, t.y0)));
-  _mm_stream_si128(dst + 7, _mm_set_epi64x(word(t.attr, t.top_left), word(t.id, t.draw)));
+  for (int i = 0; i < 8; ++i)
+    _mm_stream_si128(dst + i, _mm_set_epi64x(static_cast<std::int64_t>(word(2 * i + 1)),
+                                             static_cast<std::int64_t>(word(2 * i))));
 #else
-  (void)word;
-  for (int i = 0; i < 3; ++i)
-    to.q[i] = {e[3 * i] / a / w[i], e[3 * i + 1] / a / w[i], e[3 * i + 2] / a / w[i]};
-  for (int i = 0; i < 3; ++i) {
-    to.X[i] = static_cast<std::int32_t>(t.X[i]);
-    to.Y[i] = static_cast<std::int32_t>(t.Y[i]);
+  for (int k = 0; k < 16; ++k) {
+    const std::uint64_t w = word(k);
+    std::memcpy(reinterpret_cast<char*>(&to) + 8 * k, &w, 8);
   }
-  to.x0 = static_cast<std::int32_t>(t.x0);
-  to.y0 = static_cast<std::int32_t>(t.y0);
-  to.x1 = static_cast<std::int32_t>(t.x1);
-  to.y1 = static_cast<std::int32_t>(t.y1);
-  to.id = static_cast<std::uint32_t>(t.id);
-  to.draw = static_cast<std::uint32_t>(t.draw);
-  to.attr = static_cast<std::uint32_t>(t.attr);
-  to.top_left = static_cast<std::uint8_t>(t.top_left);
 #endif
+}
+
+// The scalar path's triangle: the perspective weights q_i = b_i/w_i with b_i = E_jk/A
+// (span.hpp's screen_barycentric), `area` the oriented corners' doubled area A (< 0, exact);
+// the padding is zero.
+void store_triangle(const TriangleFields& t, std::int64_t area, const double w[3], Triangle& to) {
+  std::uint64_t word[16];
+  const auto a = static_cast<double>(area);
+  for (int i = 0; i < 3; ++i) {  // b_i = E_jk/A: plane i is edge i + 1 (span.hpp's edge_plane)
+    const Plane E = edge_plane(t.X, t.Y, i == 2 ? 0 : i + 1);
+    word[3 * i] = std::bit_cast<std::uint64_t>(E.ax / a / w[i]);
+    word[3 * i + 1] = std::bit_cast<std::uint64_t>(E.ay / a / w[i]);
+    word[3 * i + 2] = std::bit_cast<std::uint64_t>(E.c / a / w[i]);
+  }
+  word[9] = word_of(t.X[0], t.X[1]);
+  word[10] = word_of(t.X[2], t.Y[0]);
+  word[11] = word_of(t.Y[1], t.Y[2]);
+  word[12] = word_of(t.x0, t.y0);
+  word[13] = word_of(t.x1, t.y1);
+  word[14] = word_of(t.id, t.draw);
+  word[15] = word_of(t.attr, t.top_left);
+  stream_triangle([&](int k) { return word[k]; }, to);
 }
 void fence_streaming() {
 #if defined(__SSE2__)
@@ -195,6 +187,24 @@ class TriangleBuilder {
     return emitted;
   }
 
+  // Lane `lane` of a set-up batch, triangle t (not clipped, and producing a triangle): its
+  // triangle written to *out, its tile box to *box and its attributes from *attr on
+  // (advanced), as add() would have.
+  void add_from_batch(std::uint32_t t, const SetupBatch& b, int lane, Triangle* out,
+                      TileBox* box, float*& attr) const {
+    const auto offset = static_cast<std::int64_t>(attr - f_.attributes.data());
+    const std::uint64_t last = b.word[15][lane] | word_of(offset, 0);
+    stream_triangle([&](int k) { return k == 15 ? last : b.word[k][lane]; }, *out);
+    std::memcpy(box->data(), &b.box[0][lane], 8);
+    std::memcpy(box->data() + 2, &b.box[1][lane], 8);
+    static constexpr double kUnit[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const bool swapped = (b.swapped >> lane) & 1u;
+    const int order[3] = {0, swapped ? 2 : 1, swapped ? 1 : 2};
+    const Corner corners[3] = {{kUnit[order[0]], order[0]}, {kUnit[order[1]], order[1]},
+                               {kUnit[order[2]], order[2]}};
+    attr = write_attributes(t, corners, attr);
+  }
+
   // Snapped screen position of a view-space point in front of the near plane:
   // sx = (1 + xv/(w·t·a))·W/2, sy = (1 − yv/(w·t))·H/2. False outside the guard band.
   static bool project_one(const Frame& f, const ClipVertex& v, std::int64_t& X, std::int64_t& Y) {
@@ -266,17 +276,26 @@ class TriangleBuilder {
     const ClipVertex* ov[3] = {&v[order[0]], &v[order[1]], &v[order[2]]};
     const double w[3] = {ov[0]->w, ov[1]->w, ov[2]->w};
     out.attr = attr - f_.attributes.data();
-    attr = write_attributes(t, ov, attr);
+    const Corner corners[3] = {{ov[0]->beta, ov[0]->corner}, {ov[1]->beta, ov[1]->corner},
+                               {ov[2]->beta, ov[2]->corner}};
+    attr = write_attributes(t, corners, attr);
     store_triangle(out, area > 0 ? -area : area, w, *result);
     *box = {static_cast<std::uint32_t>(x0 / kTileSize), static_cast<std::uint32_t>(y0 / kTileSize),
             static_cast<std::uint32_t>(x1 / kTileSize), static_cast<std::uint32_t>(y1 / kTileSize)};
     return 1;
   }
 
+  // A sub-triangle's vertex as its attributes are composed: its barycentrics with respect to
+  // the original triangle, and the original corner it is (−1 for a vertex made by clipping).
+  struct Corner {
+    const double* beta;
+    int corner;
+  };
+
   // Attributes of the sub-triangle's vertices, composed from the original vertices with
   // the clip barycentrics (in double; rounded once).
   // Returns the end of what it wrote from `a` on.
-  float* write_attributes(std::uint32_t t, const ClipVertex* const ov[3], float* a) const {
+  float* write_attributes(std::uint32_t t, const Corner ov[3], float* a) const {
     const Draw& draw = draw_;
     const auto& tri = draw.object->mesh.triangles[t];
     auto vertex_index = [&](int c) { return draw.per_corner ? 3 * t + c : tri[c]; };
@@ -286,22 +305,24 @@ class TriangleBuilder {
         return a;
       case model::Shading::gouraud: {
         const std::array<float, 3>* colour[3];
-        bool finite = true;
-        for (int c = 0; c < 3; ++c) {
-          colour[c] = &draw.vertex_colors[vertex_index(c)];
-          for (const float v : *colour[c]) finite = finite && std::isfinite(v);
+        bool finite = draw.colours_finite;  // else this triangle's three are checked
+        for (int c = 0; c < 3; ++c) colour[c] = &draw.vertex_colors[vertex_index(c)];
+        if (!finite) {
+          finite = true;
+          for (int c = 0; c < 3; ++c)
+            for (const float v : *colour[c]) finite = finite && std::isfinite(v);
         }
         for (int i = 0; i < 3; ++i)
           for (int ch = 0; ch < 3; ++ch) {
             // At an original corner β is a unit vector and, all three colours finite, the
             // sum is that corner's colour exactly (1·C exact, 0·C = ±0, and a zero sum is +0,
             // as C + 0 is): the same bits without the products.
-            if (finite && ov[i]->corner >= 0) {
-              *a++ = (*colour[ov[i]->corner])[ch] + 0.0f;
+            if (finite && ov[i].corner >= 0) {
+              *a++ = (*colour[ov[i].corner])[ch] + 0.0f;
               continue;
             }
             double sum = 0;
-            for (int c = 0; c < 3; ++c) sum += ov[i]->beta[c] * static_cast<double>((*colour[c])[ch]);
+            for (int c = 0; c < 3; ++c) sum += ov[i].beta[c] * static_cast<double>((*colour[c])[ch]);
             *a++ = static_cast<float>(sum);
           }
         return a;
@@ -316,7 +337,7 @@ class TriangleBuilder {
             sum[what][i] = Vec3::Zero();
             for (int c = 0; c < 3; ++c) {
               const WorldVertex& wv = draw.vertices[vertex_index(c)];
-              sum[what][i] += ov[i]->beta[c] * (what == 0 ? wv.p : wv.n);
+              sum[what][i] += ov[i].beta[c] * (what == 0 ? wv.p : wv.n);
             }
           }
         const float* anchor = a;
@@ -378,7 +399,7 @@ bool project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
 
 }  // namespace
 
-void setup_triangles(Frame& frame) {
+void setup_triangles(Frame& frame, SetUpBatchFn batch) {
   const std::size_t draws = frame.draws.size();
   // Every draw's vertices projected, one after the other.
   std::vector<std::size_t> first_vertex(draws + 1, 0);
@@ -424,14 +445,42 @@ void setup_triangles(Frame& frame) {
   frame.tile_box.resize(slots);
   tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t i) {
     Chunk& c = chunks[i];
-    const TriangleBuilder b(frame, c.draw, frame.projected.data() + first_vertex[c.draw]);
+    const ProjectedVertex* pv = frame.projected.data() + first_vertex[c.draw];
+    const TriangleBuilder b(frame, c.draw, pv);
     Triangle* out = frame.triangles.data() + c.slot;
     TileBox* box = frame.tile_box.data() + c.slot;
     float* attr = frame.attributes.data() + c.attribute_offset;
-    for (std::uint32_t t = c.first; t < c.first + c.count; ++t) {
-      const int emitted = b.add(t, c.counters, out, box, attr);
-      out += emitted;
-      box += emitted;
+    const std::uint32_t end = c.first + c.count;
+    if (batch == nullptr) {
+      for (std::uint32_t t = c.first; t < end; ++t) {
+        const int emitted = b.add(t, c.counters, out, box, attr);
+        out += emitted;
+        box += emitted;
+      }
+    } else {
+      SetupBatch lanes;
+      for (std::uint32_t t = c.first; t < end; t += kSetupBatch) {
+        const int n = static_cast<int>(std::min<std::uint32_t>(kSetupBatch, end - t));
+        batch(frame, c.draw, pv, t, n, lanes);
+        c.counters.triangles += lanes.triangles;
+        c.counters.culled += lanes.culled;
+        c.counters.zero_area += lanes.zero_area;
+        c.counters.dropped += lanes.dropped;
+        // In lane order: the clipped triangles by the scalar path, the others from the lanes.
+        for (std::uint32_t todo = lanes.clipped | lanes.emitted; todo != 0; todo &= todo - 1) {
+          const int k = std::countr_zero(todo);
+          const std::uint32_t tk = t + static_cast<std::uint32_t>(k);
+          if ((lanes.clipped >> k) & 1u) {
+            const int emitted = b.add(tk, c.counters, out, box, attr);
+            out += emitted;
+            box += emitted;
+          } else {
+            b.add_from_batch(tk, lanes, k, out, box, attr);
+            ++out;
+            ++box;
+          }
+        }
+      }
     }
     std::fill(box, frame.tile_box.data() + c.slot + c.slots, kNoTiles);
     c.counters.set_up = static_cast<std::uint64_t>(out - (frame.triangles.data() + c.slot));
