@@ -59,10 +59,18 @@ model::Scene stress_scene() {
     }
   }
   std::uniform_int_distribution<std::uint32_t> vertex(0, static_cast<std::uint32_t>(p.size()) - 1);
+  // Vertices in front of the near plane only: whole batches with no lane clipped, as in most
+  // scenes.
+  std::vector<std::uint32_t> in_front;
+  for (std::uint32_t v = 0; v < p.size(); ++v)
+    if (p[v].z() < 0.9) in_front.push_back(v);
+  std::uniform_int_distribution<std::size_t> front(0, in_front.size() - 1);
+  bool only_in_front = false;
+  auto pick = [&] { return only_in_front ? in_front[front(rng)] : vertex(rng); };
   auto triangles = [&](int n) {
     std::vector<std::array<std::uint32_t, 3>> t;
     for (int i = 0; i < n; ++i) {
-      std::array<std::uint32_t, 3> tri = {vertex(rng), vertex(rng), vertex(rng)};
+      std::array<std::uint32_t, 3> tri = {pick(), pick(), pick()};
       if (i % 23 == 0) tri[2] = tri[0];  // zero area
       t.push_back(tri);
     }
@@ -91,7 +99,7 @@ model::Scene stress_scene() {
     return t;
   };
   // Sizes off the batch width; each cull mode; Gouraud, flat, Phong; face normals (one vertex
-  // per corner) and vertex normals.
+  // per corner) and vertex normals; the last three with no vertex behind the near plane.
   const struct {
     int n;
     model::Shading shading;
@@ -103,8 +111,12 @@ model::Scene stress_scene() {
       {733, model::Shading::phong, model::Cull::none, model::NormalSource::vertex},
       {5, model::Shading::gouraud, model::Cull::none, model::NormalSource::face},
       {258, model::Shading::phong, model::Cull::back, model::NormalSource::face},
+      {1500, model::Shading::gouraud, model::Cull::none, model::NormalSource::vertex},
+      {600, model::Shading::phong, model::Cull::back, model::NormalSource::vertex},
+      {300, model::Shading::flat, model::Cull::none, model::NormalSource::vertex},
   };
   for (const auto& o : objects) {
+    only_in_front = &o >= &objects[5];  // the last three
     auto t = triangles(o.n);
     model::Object object = mesh_object(p, std::move(t), o.shading);
     object.cull = o.cull;
