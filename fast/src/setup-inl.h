@@ -59,7 +59,8 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
                      static_cast<std::int64_t>(sizeof(detail::ProjectedVertex));
   }
   const auto* bytes = reinterpret_cast<const char*>(projected);
-  const auto* w_base = reinterpret_cast<const double*>(bytes + offsetof(detail::ProjectedVertex, w));
+  const auto* w_base =
+      reinterpret_cast<const double*>(bytes + offsetof(detail::ProjectedVertex, w));
   const auto* xy_base =
       reinterpret_cast<const std::int64_t*>(bytes + offsetof(detail::ProjectedVertex, X));
   const auto* flag_base =
@@ -84,7 +85,8 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
   out.clipped = out.emitted = out.swapped = 0;
   out.triangles = out.culled = out.zero_area = out.dropped = 0;
   for (std::size_t j = 0; j < static_cast<std::size_t>(kSetupBatch); j += N) {
-    const auto valid = hn::FirstN(dd, n > static_cast<int>(j) ? static_cast<std::size_t>(n) - j : 0);
+    const auto valid =
+        hn::FirstN(dd, n > static_cast<int>(j) ? static_cast<std::size_t>(n) - j : 0);
     hn::Vec<decltype(dd)> X[3], Y[3], W[3];
     auto behind = hn::Zero(di), outside = hn::Zero(di);
     for (int c = 0; c < 3; ++c) {
@@ -98,8 +100,8 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
       outside = hn::Or(outside, hn::And(flags, hn::Set(di, 0xff00)));
     }
     const auto is_clipped = hn::And(valid, hn::RebindMask(dd, hn::Ne(behind, hn::Zero(di))));
-    const auto is_outside = hn::AndNot(is_clipped,
-                                       hn::And(valid, hn::RebindMask(dd, hn::Ne(outside, hn::Zero(di)))));
+    const auto is_outside =
+        hn::AndNot(is_clipped, hn::And(valid, hn::RebindMask(dd, hn::Ne(outside, hn::Zero(di)))));
     const auto simple = hn::AndNot(is_outside, hn::AndNot(is_clipped, valid));
     // The doubled signed area of the corners as given.
     const auto area = hn::Sub(hn::Mul(hn::Sub(X[1], X[0]), hn::Sub(Y[2], Y[0])),
@@ -112,9 +114,12 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
     const auto zero_here = hn::And(kept, hn::Eq(area, zero));
     const auto live = hn::AndNot(zero_here, kept);
     // Orientation A < 0: corners 1 and 2 exchanged where the area is positive.
-    const auto oX1 = hn::IfThenElse(positive, X[2], X[1]), oX2 = hn::IfThenElse(positive, X[1], X[2]);
-    const auto oY1 = hn::IfThenElse(positive, Y[2], Y[1]), oY2 = hn::IfThenElse(positive, Y[1], Y[2]);
-    const auto oW1 = hn::IfThenElse(positive, W[2], W[1]), oW2 = hn::IfThenElse(positive, W[1], W[2]);
+    const auto oX1 = hn::IfThenElse(positive, X[2], X[1]),
+               oX2 = hn::IfThenElse(positive, X[1], X[2]);
+    const auto oY1 = hn::IfThenElse(positive, Y[2], Y[1]),
+               oY2 = hn::IfThenElse(positive, Y[1], Y[2]);
+    const auto oW1 = hn::IfThenElse(positive, W[2], W[1]),
+               oW2 = hn::IfThenElse(positive, W[1], W[2]);
     const hn::Vec<decltype(dd)> oX[3] = {X[0], oX1, oX2}, oY[3] = {Y[0], oY1, oY2};
     const hn::Vec<decltype(dd)> oW[3] = {W[0], oW1, oW2};
     // Pixel box: first = ⌈(lo − 128)/256⌉ = ⌊(lo + 127)/256⌋, last = ⌊(hi − 128)/256⌋.
@@ -134,7 +139,8 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
       const int i = e, k = e == 2 ? 0 : e + 1;
       dX[e] = hn::Sub(oX[k], oX[i]);
       dY[e] = hn::Sub(oY[k], oY[i]);
-      const auto is = hn::Or(hn::And(hn::Eq(dY[e], zero), hn::Lt(dX[e], zero)), hn::Gt(dY[e], zero));
+      const auto is =
+          hn::Or(hn::And(hn::Eq(dY[e], zero), hn::Lt(dX[e], zero)), hn::Gt(dY[e], zero));
       top_left = hn::Or(top_left, hn::IfThenElseZero(hn::RebindMask(di, is), hn::Set(di, 1 << e)));
     }
     // q_i = (E/A)/w_i, plane i being edge i + 1: E = −256·dY·x + 256·dX·y + dX(128 − Yi) −
@@ -145,9 +151,9 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
       const int e = p == 2 ? 0 : p + 1;
       const auto ax = hn::Add(hn::Neg(hn::Mul(c256, dY[e])), zero);
       const auto ay = hn::Add(hn::Mul(c256, dX[e]), zero);
-      const auto c = hn::Add(hn::Sub(hn::Mul(dX[e], hn::Sub(c128, oY[e])),
-                                     hn::Mul(dY[e], hn::Sub(c128, oX[e]))),
-                             zero);
+      const auto c = hn::Add(
+          hn::Sub(hn::Mul(dX[e], hn::Sub(c128, oY[e])), hn::Mul(dY[e], hn::Sub(c128, oX[e]))),
+          zero);
       const hn::Vec<decltype(dd)> plane[3] = {ax, ay, c};
       for (int k = 0; k < 3; ++k)
         hn::Store(hn::Div(hn::Div(plane[k], a), oW[p]), dd,
@@ -162,16 +168,14 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
     hn::Store(pack(iY1, iY2), di, reinterpret_cast<std::int64_t*>(out.word[11]) + j);
     hn::Store(pack(ix0, iy0), di, reinterpret_cast<std::int64_t*>(out.word[12]) + j);
     hn::Store(pack(ix1, iy1), di, reinterpret_cast<std::int64_t*>(out.word[13]) + j);
-    const auto id = hn::Add(hn::Iota(di, static_cast<std::int64_t>(first) + static_cast<std::int64_t>(j)),
+    const auto id = hn::Add(hn::Iota(di, static_cast<std::int64_t>(first + j)),
                             hn::Set(di, static_cast<std::int64_t>(draw.first_id)));
     hn::Store(pack(id, hn::Set(di, static_cast<std::int64_t>(draw_index))), di,
               reinterpret_cast<std::int64_t*>(out.word[14]) + j);
     hn::Store(hn::ShiftLeft<32>(top_left), di, reinterpret_cast<std::int64_t*>(out.word[15]) + j);
-    // The tile box: x0/kTileSize, … (non-negative).
-    const auto tile = [&](hn::Vec<decltype(di)> v) {
-      return hn::ShiftRight<6>(v);
-    };
+    // The tile box: x0/kTileSize, … as shifts (each ≥ 0 wherever a triangle is emitted).
     static_assert(detail::kTileSize == 64);
+    const auto tile = [](hn::Vec<decltype(di)> v) { return hn::ShiftRight<6>(v); };
     hn::Store(pack(tile(ix0), tile(iy0)), di, reinterpret_cast<std::int64_t*>(out.box[0]) + j);
     hn::Store(pack(tile(ix1), tile(iy1)), di, reinterpret_cast<std::int64_t*>(out.box[1]) + j);
 

@@ -93,9 +93,9 @@ void stream_triangle(const Word& word, Triangle& to) {
 #endif
 }
 
-// The scalar path's triangle: the perspective weights q_i = b_i/w_i with b_i = E_jk/A
-// (span.hpp's screen_barycentric), `area` the oriented corners' doubled area A (< 0, exact);
-// the padding is zero.
+// The scalar path's triangle (the clipped ones, and every triangle without a batch): the
+// perspective weights q_i = b_i/w_i with b_i = E_jk/A (span.hpp's screen_barycentric), `area`
+// the oriented corners' doubled area A (< 0, exact); the padding is zero.
 void store_triangle(const TriangleFields& t, std::int64_t area, const double w[3], Triangle& to) {
   std::uint64_t word[16];
   const auto a = static_cast<double>(area);
