@@ -191,5 +191,29 @@ TEST(TriangleSetUp, BatchesGiveTheScalarPathsBitsOnEveryTarget) {
   }
 }
 
+// The per-draw flag the set-up's shortcut for finite Gouraud corners relies on: LightVertices
+// sets it exactly when every vertex colour it wrote is finite — lights bright enough to
+// overflow float at the lit vertices clear it, ordinary ones set it.
+TEST(TriangleSetUp, LightVerticesFlagNonFiniteColours) {
+  for (const Target target : supported_targets()) {
+    SCOPED_TRACE(target_name(target));
+    const detail::Backend& backend = *detail::backend_for(target);
+    for (const bool overflow : {false, true}) {
+      model::Scene scene = stress_scene();
+      if (overflow) scene.lights[0].diffuse = {0.5, 0.5, 1e39};  // blue: Kd⊗Id beyond float
+      detail::Frame f = detail::prepare_frame(scene, Mode::accurate);
+      backend.light_vertices(f);
+      for (const detail::Draw& d : f.draws) {
+        if (d.shading == model::Shading::phong) continue;
+        bool finite = true;
+        for (const auto& c : d.vertex_colors)
+          for (const float v : c) finite = finite && std::isfinite(v);
+        EXPECT_EQ(finite, !overflow);  // the scene does what it is made for
+        EXPECT_EQ(d.colours_finite, finite);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace shadeproof::fast::testing
