@@ -122,6 +122,11 @@ using TileBox = std::array<std::uint32_t, 4>;
 inline constexpr int kPhongAttributes = 21;
 inline constexpr int kGouraudAttributes = 9;
 inline constexpr int kFlatAttributes = 3;
+inline int attributes_per_triangle(const Draw& d) {
+  return d.shading == model::Shading::phong     ? kPhongAttributes
+         : d.shading == model::Shading::gouraud ? kGouraudAttributes
+                                                : kFlatAttributes;
+}
 
 // A mesh vertex as the triangle set-up sees it: view space (x, y, w = depth) and, when in
 // front of the near plane and inside the guard band, its snapped position (1/256 pixel).
@@ -142,7 +147,6 @@ struct SetupBatch {
   std::uint32_t clipped;  // lanes with a vertex behind the near plane: left to the scalar path
   std::uint32_t emitted;  // lanes that produce a triangle
   std::uint32_t swapped;  // lanes whose corners 1 and 2 were exchanged (orientation)
-  std::uint32_t triangles;  // lanes not clipped (the scalar path counts the others)
   std::uint32_t culled, zero_area, dropped;  // counted over the lanes not clipped
 };
 

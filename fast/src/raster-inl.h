@@ -211,7 +211,7 @@ inline void StoreTile(const detail::Frame& f, const TileRect& r, const TileScrat
 inline void StorePendingRows(const detail::Frame& f, TileScratch& s, int rows) {
   detail::PendingStore& p = s.pending;
   if (p.from == nullptr) return;
-  const int end = p.y1 + 1 - p.next <= rows ? p.y1 + 1 : p.next + rows;
+  const int end = std::min(p.y1 + 1, p.next + rows);
   StoreRows(f, TileRect{p.x0, p.y0, p.x1, p.y1}, *p.from, p.next, end - 1, *p.image, p.counts);
   p.next = end;
   if (end > p.y1) p.from = nullptr;

@@ -83,7 +83,7 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
   const auto to_int = [&](hn::Vec<decltype(dd)> v) { return hn::ConvertTo(di, v); };
 
   out.clipped = out.emitted = out.swapped = 0;
-  out.triangles = out.culled = out.zero_area = out.dropped = 0;
+  out.culled = out.zero_area = out.dropped = 0;
   for (std::size_t j = 0; j < static_cast<std::size_t>(kSetupBatch); j += N) {
     const auto valid =
         hn::FirstN(dd, n > static_cast<int>(j) ? static_cast<std::size_t>(n) - j : 0);
@@ -183,7 +183,6 @@ inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,
     out.clipped |= MaskBits(dd, is_clipped) << shift;
     out.emitted |= MaskBits(dd, emit) << shift;
     out.swapped |= MaskBits(dd, positive) << shift;
-    out.triangles += static_cast<std::uint32_t>(hn::CountTrue(dd, hn::AndNot(is_clipped, valid)));
     out.culled += static_cast<std::uint32_t>(hn::CountTrue(dd, culled_here));
     out.zero_area += static_cast<std::uint32_t>(hn::CountTrue(dd, zero_here));
     out.dropped += static_cast<std::uint32_t>(hn::CountTrue(dd, is_outside));

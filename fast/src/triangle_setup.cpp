@@ -361,12 +361,6 @@ class TriangleBuilder {
   const ProjectedVertex* projected_;
 };
 
-int attributes_per_triangle(const Draw& d) {
-  return d.shading == model::Shading::phong     ? kPhongAttributes
-         : d.shading == model::Shading::gouraud ? kGouraudAttributes
-                                                : kFlatAttributes;
-}
-
 constexpr std::uint32_t kChunk = 2048;  // triangles per chunk (the output never depends on it)
 
 // View-space position of every mesh vertex (x = rel·right, y = rel·up, w = rel·forward,
@@ -462,7 +456,8 @@ void setup_triangles(Frame& frame, SetUpBatchFn batch) {
       for (std::uint32_t t = c.first; t < end; t += kSetupBatch) {
         const int n = static_cast<int>(std::min<std::uint32_t>(kSetupBatch, end - t));
         batch(frame, c.draw, pv, t, n, lanes);
-        c.counters.triangles += lanes.triangles;
+        // The clipped lanes are counted by add().
+        c.counters.triangles += static_cast<std::uint64_t>(n - std::popcount(lanes.clipped));
         c.counters.culled += lanes.culled;
         c.counters.zero_area += lanes.zero_area;
         c.counters.dropped += lanes.dropped;

@@ -143,12 +143,6 @@ detail::Frame set_up(const model::Scene& scene, const detail::Backend& backend,
   return f;
 }
 
-int attributes_of(const detail::Draw& d) {
-  return d.shading == model::Shading::phong     ? detail::kPhongAttributes
-         : d.shading == model::Shading::gouraud ? detail::kGouraudAttributes
-                                                : detail::kFlatAttributes;
-}
-
 TEST(TriangleSetUp, BatchesGiveTheScalarPathsBitsOnEveryTarget) {
   const model::Scene scene = stress_scene();
   for (const Target target : supported_targets()) {
@@ -180,7 +174,7 @@ TEST(TriangleSetUp, BatchesGiveTheScalarPathsBitsOnEveryTarget) {
         const detail::Triangle& tb = b.triangles[i];
         ASSERT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0)
             << "slot " << i << ", primitive " << ta.id << " / " << tb.id;
-        const auto n = static_cast<std::size_t>(attributes_of(a.draws[ta.draw]));
+        const auto n = static_cast<std::size_t>(detail::attributes_per_triangle(a.draws[ta.draw]));
         ASSERT_EQ(std::memcmp(a.attributes.data() + ta.attr, b.attributes.data() + tb.attr,
                               n * sizeof(float)),
                   0)
