@@ -76,7 +76,8 @@ void BM_ShadeKernel(benchmark::State& state, Target target, detail::SpecKind spe
   const Backend* b = detail::backend_for(target);
   const int lights = static_cast<int>(state.range(0));
   model::Scene scene = sphere_scene(lights);
-  detail::Frame f = detail::prepare_frame(scene, accurate ? Mode::accurate : Mode::fast);
+  detail::Frame f =
+      detail::prepare_frame(scene, accurate ? Mode::accurate : Mode::fast, &b->vertices);
   detail::Draw& draw = f.draws[0];
   draw.params.spec = spec;
   draw.key.spec = spec;
@@ -174,12 +175,13 @@ void BM_ModeRatio(benchmark::State& state, const model::Scene& scene) {
 // The set-up stages in double: frame (vertices, normals), triangles, binning (the vertex
 // colours zeroed, not lit).
 void set_up(const model::Scene& scene, detail::Frame& f) {
-  detail::prepare_frame(scene, Mode::accurate, f);
+  const Backend& b = detail::dispatched_backend();
+  detail::prepare_frame(scene, Mode::accurate, f, &b.vertices);
   for (auto& d : f.draws) {
     d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
     d.colours_finite = true;
   }
-  detail::setup_triangles(f, detail::dispatched_backend().set_up_batch);
+  detail::setup_triangles(f, b.set_up_batch, &b.vertices);
   detail::bin_triangles(f);
 }
 
@@ -228,9 +230,9 @@ void BM_TilePass(benchmark::State& state, const model::Scene& scene, detail::Til
   tbb::task_arena arena(static_cast<int>(state.range(0)));
   model::Image image;
   arena.execute([&] {
-    detail::prepare_frame(scene, Mode::fast, w.frame);
+    detail::prepare_frame(scene, Mode::fast, w.frame, &b.vertices);
     b.light_vertices(w.frame);
-    detail::setup_triangles(w.frame, detail::dispatched_backend().set_up_batch);
+    detail::setup_triangles(w.frame, b.set_up_batch, &b.vertices);
     detail::bin_triangles(w.frame);
     image.resize(w.frame.width, w.frame.height);
     b.tile_pass(w, image, detail::TilePass::visibility_and_shading);  // warm-up

@@ -4,6 +4,7 @@
 
 #include "frame.hpp"
 #include "tile.hpp"
+#include "vertex_math.hpp"
 
 #include "shadeproof/fast/fast_renderer.hpp"
 #include "shadeproof/model/image.hpp"
@@ -14,6 +15,8 @@ namespace shadeproof::fast::detail {
 
 struct Backend {
   const char* name;  // Highway's target name, e.g. "AVX3"
+  // The world transforms and the projection, SIMD over the vertices (vertices-inl.h).
+  VertexKernels vertices;
   // Per-vertex (Gouraud) and per-face (flat) lighting, SIMD over the vertices.
   void (*light_vertices)(Frame& frame);
   // Triangle set-up of a batch, SIMD across the triangles (setup-inl.h).

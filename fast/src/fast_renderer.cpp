@@ -71,11 +71,11 @@ void Renderer::render_into(const model::Scene& scene, const Options& options,
   detail::TileCounts counts;
   // Every stage runs in one arena of `threads` threads; none of them depends on the count.
   auto run = [&] {
-    detail::prepare_frame(scene, options.mode, frame);
+    detail::prepare_frame(scene, options.mode, frame, &backend->vertices);
     if (options.generic_kernel)
       for (auto& draw : frame.draws) draw.key.generic = true;
     backend->light_vertices(frame);
-    detail::setup_triangles(frame, backend->set_up_batch);
+    detail::setup_triangles(frame, backend->set_up_batch, &backend->vertices);
     detail::bin_triangles(frame);
     if (image.width != frame.width || image.height != frame.height ||
         image.pixel_count() != static_cast<std::size_t>(frame.width) * frame.height)

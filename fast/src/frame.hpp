@@ -197,11 +197,16 @@ struct Frame {
   }
 };
 
+// A target's per-vertex transforms, SIMD over vertices (vertex_math.hpp).
+struct VertexKernels;
+
 // Stages in plain C++ (double precision where the conventions need exactness).
-// frame_setup.cpp: camera, draws, shading parameters, world vertices. Throws NotExpressible.
-Frame prepare_frame(const model::Scene& scene, Mode mode);
+// frame_setup.cpp: camera, draws, shading parameters, world vertices (by `vertices`, or the
+// scalar formulas when null: the same bits). Throws NotExpressible.
+Frame prepare_frame(const model::Scene& scene, Mode mode, const VertexKernels* vertices);
 // The same into an existing frame, whose vectors keep their capacity (Workspace).
-void prepare_frame(const model::Scene& scene, Mode mode, Frame& frame);
+void prepare_frame(const model::Scene& scene, Mode mode, Frame& frame,
+                   const VertexKernels* vertices);
 // frame_setup.cpp: the lecture's face normal n = (p1 − p0)×(p2 − p0)/|…| of a triangle
 // (eye-relative), in double; rounded once to float where it becomes a shading attribute.
 // Finite points: each component of e1 × e2 (e = p − p0, each difference rounded at most
@@ -221,10 +226,11 @@ std::vector<model::Vec3> vertex_normals(const std::vector<model::Vec3>& world_po
 using SetUpBatchFn = void (*)(const Frame& frame, std::uint32_t draw,
                               const ProjectedVertex* projected, std::uint32_t first, int n,
                               SetupBatch& out);
-// triangle_setup.cpp: clip, project, snap, cull, orient, planes and attributes; the triangles
-// with no vertex behind the near plane by `batch` (a target's SIMD set-up), or all of them
-// one by one when it is null (the same bits either way).
-void setup_triangles(Frame& frame, SetUpBatchFn batch);
+// triangle_setup.cpp: project, clip, snap, cull, orient, planes and attributes; the vertices
+// projected by `vertices` (or the scalar formulas when null), the triangles with no vertex
+// behind the near plane by `batch` (a target's SIMD set-up), or all of them one by one when
+// it is null (the same bits either way).
+void setup_triangles(Frame& frame, SetUpBatchFn batch, const VertexKernels* vertices);
 // binning.cpp
 void bin_triangles(Frame& frame);
 

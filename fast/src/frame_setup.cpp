@@ -2,6 +2,7 @@
 // once, from products formed in double) and the world-space vertices.
 #include "faults.hpp"
 #include "frame.hpp"
+#include "vertex_math.hpp"
 
 #include "shadeproof/model/errors.hpp"
 
@@ -105,17 +106,24 @@ namespace {
 // The vertices as shaded are eye-relative, P − eye, formed in double and rounded once: the
 // float32 shading then sees small numbers near the viewer however far the scene is from the
 // origin (light positions are shifted alike in draw_light). Written in place into the
-// draw's vectors (kept from frame to frame), in parallel over vertices (each one alone).
-void world_vertices(Draw& draw, const Vec3& eye) {
+// draw's vectors (kept from frame to frame), in parallel over vertices (each one alone); the
+// positions, and the vertices of given normals, by the target's SIMD kernels when there are
+// (vertex_math.hpp: the same bits as its scalar formulas).
+void world_vertices(Draw& draw, const Vec3& eye, const VertexKernels* kernels) {
   const model::Object& object = *draw.object;
   const model::Mesh& mesh = object.mesh;
   const std::size_t count = mesh.positions.size();
   draw.positions.resize(count);
+  const AffineRows affine = affine_rows(object.transform);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {
+                      if (kernels != nullptr) {
+                        kernels->world_positions(affine, mesh.positions.data() + r.begin(),
+                                                 r.size(), draw.positions.data() + r.begin());
+                        return;
+                      }
                       for (std::size_t v = r.begin(); v != r.end(); ++v)
-                        draw.positions[v] =
-                            (object.transform * mesh.positions[v].homogeneous()).head<3>();
+                        draw.positions[v] = world_position(affine, mesh.positions[v]);
                     });
   auto pos = [&](std::size_t v) { return Vec3(draw.positions[v] - eye); };
 
@@ -147,10 +155,19 @@ void world_vertices(Draw& draw, const Vec3& eye) {
     // By the inverse transpose of the transform's upper 3×3, renormalised.
     const Eigen::Matrix3d normal_matrix =
         object.transform.topLeftCorner<3, 3>().inverse().transpose();
+    LinearRows linear;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) linear.m[i][j] = normal_matrix(i, j);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024),
                       [&](const tbb::blocked_range<std::size_t>& r) {
+                        if (kernels != nullptr) {
+                          kernels->world_vertices(linear, eye, draw.positions.data() + r.begin(),
+                                                  given->data() + r.begin(), r.size(),
+                                                  draw.vertices.data() + r.begin());
+                          return;
+                        }
                         for (std::size_t v = r.begin(); v != r.end(); ++v)
-                          draw.vertices[v] = {pos(v), (normal_matrix * (*given)[v]).normalized()};
+                          draw.vertices[v] = {pos(v), unit_normal(linear, (*given)[v])};
                       });
     return;
   }
@@ -162,13 +179,14 @@ void world_vertices(Draw& draw, const Vec3& eye) {
 
 }  // namespace
 
-Frame prepare_frame(const model::Scene& scene, Mode mode) {
+Frame prepare_frame(const model::Scene& scene, Mode mode, const VertexKernels* vertices) {
   Frame f;
-  prepare_frame(scene, mode, f);
+  prepare_frame(scene, mode, f, vertices);
   return f;
 }
 
-void prepare_frame(const model::Scene& scene, Mode mode, Frame& f) {
+void prepare_frame(const model::Scene& scene, Mode mode, Frame& f,
+                   const VertexKernels* vertices) {
   if (scene.trace)
     throw model::NotExpressible(scene.path + ": the fast rasterizer cannot trace reflection "
                                 "or refraction (scene sets `trace`)");
@@ -209,7 +227,7 @@ void prepare_frame(const model::Scene& scene, Mode mode, Frame& f) {
     draw.params = draw_params(scene, scene.materials.at(object.material), f.forward);
     draw.key = {draw.params.spec, draw.params.local_viewer, draw.params.environment,
                 f.accurate, false};
-    world_vertices(draw, cam.eye);
+    world_vertices(draw, cam.eye, vertices);
   }
 }
 

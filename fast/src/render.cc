@@ -10,6 +10,7 @@
 #include "backend.hpp"
 #include "raster-inl.h"
 #include "setup-inl.h"
+#include "vertices-inl.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -145,7 +146,9 @@ int NarrowRowSpansInto(const Triangle& tri, int ya, int yb, int xa, int xb,
 
 const detail::Backend* GetBackend() {
   static const detail::Backend backend = {
-      hwy::TargetName(HWY_TARGET), &LightVertices,        &SetUpBatch,           &RenderTiles,
+      hwy::TargetName(HWY_TARGET),
+      {&WorldPositions, &WorldVerticesWithNormals, &ProjectVertices},
+      &LightVertices,        &SetUpBatch,           &RenderTiles,
       &TilePassAlone,              &ShadePointsWith,      &NarrowRowSpansInto,
       hn::Lanes(hn::ScalableTag<float>()),                &FmaPeakLoop};
   return &backend;

@@ -197,7 +197,7 @@ void shade(const model::Scene& scene, Target target, Mode mode, const float P[3]
   if (backend == nullptr)
     throw model::NotExpressible(std::string("target '") + target_name(target) +
                                 "' is not supported by this CPU or build");
-  const detail::Frame frame = detail::prepare_frame(scene, mode);
+  const detail::Frame frame = detail::prepare_frame(scene, mode, &backend->vertices);
   if (frame.draws.empty()) throw model::NotExpressible("shade: the scene has no object");
   const detail::Draw& draw = frame.draws.front();
   // The point as the kernel receives it from the rasterizer: eye-relative, the anchor

@@ -18,6 +18,7 @@
 #include "clip.hpp"
 #include "frame.hpp"
 #include "span.hpp"
+#include "vertex_math.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -39,11 +40,6 @@ namespace shadeproof::fast::detail {
 namespace {
 
 using model::Vec3;
-
-constexpr std::int64_t kGuardBand = std::int64_t{1} << 24;
-
-// Snapping: X = floor(256·sx + ½), in 1/256 pixel.
-std::int64_t snap(double s) { return static_cast<std::int64_t>(std::floor(256.0 * s + 0.5)); }
 
 // Pixels whose centre 256·x + 128 lies in [lo, hi] (snapped units): x in [first, last].
 std::int64_t first_pixel(std::int64_t lo) {
@@ -205,15 +201,10 @@ class TriangleBuilder {
     attr = write_attributes(t, corners, attr);
   }
 
-  // Snapped screen position of a view-space point in front of the near plane:
-  // sx = (1 + xv/(w·t·a))·W/2, sy = (1 − yv/(w·t))·H/2. False outside the guard band.
+  // Snapped screen position of a view-space point in front of the near plane
+  // (vertex_math.hpp): false outside the guard band.
   static bool project_one(const Frame& f, const ClipVertex& v, std::int64_t& X, std::int64_t& Y) {
-    const double ta = f.tan_half_fov * f.aspect;
-    const double sx = (1 + v.x / (v.w * ta)) * f.width / 2;
-    const double sy = (1 - v.y / (v.w * f.tan_half_fov)) * f.height / 2;
-    X = snap(sx);
-    Y = snap(sy);
-    return std::abs(X) < kGuardBand && std::abs(Y) < kGuardBand;  // NaN fails too
+    return snap_view_point(f, v.x, v.y, v.w, X, Y);
   }
 
  private:
@@ -363,28 +354,23 @@ class TriangleBuilder {
 
 constexpr std::uint32_t kChunk = 2048;  // triangles per chunk (the output never depends on it)
 
-// View-space position of every mesh vertex (x = rel·right, y = rel·up, w = rel·forward,
-// rel = P − eye), snapped when in front of the near plane: each vertex once, in parallel.
-// Returns whether any vertex is behind the near plane.
-bool project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
+// View-space position of every mesh vertex (vertex_math.hpp's project_vertex), each vertex
+// once, in parallel: by the target's SIMD kernel over each block, or one by one when there
+// is none (the same bits). Returns whether any vertex is behind the near plane.
+bool project_vertices(const Frame& f, const Draw& draw, const VertexKernels* kernels,
+                      ProjectedVertex* out) {
   std::atomic<bool> any_behind{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draw.positions.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       bool behind = false;
-                      for (std::size_t v = r.begin(); v != r.end(); ++v) {
-                        ProjectedVertex& p = out[v];
-                        const Vec3 rel = draw.positions[v] - f.eye;
-                        const ClipVertex view = {rel.dot(f.right), rel.dot(f.up),
-                                                 rel.dot(f.forward), {0, 0, 0}, -1};
-                        p.x = view.x;
-                        p.y = view.y;
-                        p.w = view.w;
-                        p.behind = view.w < f.clip_near;
-                        std::int64_t X = 0, Y = 0;
-                        p.outside = !p.behind && !TriangleBuilder::project_one(f, view, X, Y);
-                        p.X = p.outside ? 0 : static_cast<std::int32_t>(X);
-                        p.Y = p.outside ? 0 : static_cast<std::int32_t>(Y);
-                        behind = behind || p.behind;
+                      if (kernels != nullptr) {
+                        behind = kernels->project(f, draw.positions.data() + r.begin(), r.size(),
+                                         out + r.begin());
+                      } else {
+                        for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                          out[v] = project_vertex(f, draw.positions[v]);
+                          behind = behind || out[v].behind;
+                        }
                       }
                       if (behind) any_behind.store(true, std::memory_order_relaxed);
                     });
@@ -393,7 +379,7 @@ bool project_vertices(const Frame& f, const Draw& draw, ProjectedVertex* out) {
 
 }  // namespace
 
-void setup_triangles(Frame& frame, SetUpBatchFn batch) {
+void setup_triangles(Frame& frame, SetUpBatchFn batch, const VertexKernels* vertices) {
   const std::size_t draws = frame.draws.size();
   // Every draw's vertices projected, one after the other.
   std::vector<std::size_t> first_vertex(draws + 1, 0);
@@ -406,7 +392,8 @@ void setup_triangles(Frame& frame, SetUpBatchFn batch) {
   std::vector<Chunk> chunks;
   std::vector<bool> clips(draws);
   for (std::uint32_t d = 0; d < draws; ++d) {
-    clips[d] = project_vertices(frame, frame.draws[d], frame.projected.data() + first_vertex[d]);
+    clips[d] = project_vertices(frame, frame.draws[d], vertices,
+                                frame.projected.data() + first_vertex[d]);
     const auto count = static_cast<std::uint32_t>(frame.draws[d].object->mesh.triangles.size());
     for (std::uint32_t first = 0; first < count; first += kChunk) {
       Chunk c;

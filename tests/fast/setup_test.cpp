@@ -130,7 +130,7 @@ model::Scene stress_scene() {
 // `poison` puts non-finite colours into the first draw's vertices.
 detail::Frame set_up(const model::Scene& scene, const detail::Backend& backend,
                      detail::SetUpBatchFn batch, bool poison) {
-  detail::Frame f = detail::prepare_frame(scene, Mode::accurate);
+  detail::Frame f = detail::prepare_frame(scene, Mode::accurate, nullptr);
   backend.light_vertices(f);
   if (poison) {
     auto& colours = f.draws[0].vertex_colors;
@@ -139,7 +139,7 @@ detail::Frame set_up(const model::Scene& scene, const detail::Backend& backend,
                                 : std::numeric_limits<float>::quiet_NaN();
     f.draws[0].colours_finite = false;
   }
-  detail::setup_triangles(f, batch);
+  detail::setup_triangles(f, batch, nullptr);  // the vertices by the scalar formulas
   return f;
 }
 
@@ -195,7 +195,7 @@ TEST(TriangleSetUp, LightVerticesFlagNonFiniteColours) {
     for (const bool overflow : {false, true}) {
       model::Scene scene = stress_scene();
       if (overflow) scene.lights[0].diffuse = {0.5, 0.5, 1e39};  // blue: Kd⊗Id beyond float
-      detail::Frame f = detail::prepare_frame(scene, Mode::accurate);
+      detail::Frame f = detail::prepare_frame(scene, Mode::accurate, nullptr);
       backend.light_vertices(f);
       for (const detail::Draw& d : f.draws) {
         if (d.shading == model::Shading::phong) continue;
