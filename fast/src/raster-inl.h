@@ -78,7 +78,9 @@ HWY_INLINE void ForEachVectorOfSpan(D d, const detail::SpanRow& row, Body&& body
 // magnitude, so they are evaluated exactly in int32 lanes — per lane −256·dY, per row +256·dX
 // — and the inside test E ≤ t is row_span's: the same spans, without its per-edge branches.
 // A convex triangle covers one run of each row, so the span is the first true lane and the
-// count of true lanes. False when the triangle is not so narrow (nothing emitted).
+// count of true lanes. emit(y, lo, hi, inside) also gets the row's inside mask (lane k:
+// pixel xa + k; int32 lanes, as many as the float vectors'). False when the triangle is not
+// so narrow (nothing emitted).
 template <class Emit>
 HWY_INLINE bool NarrowRowSpans(const Triangle& tri, int ya, int yb, int xa, int xb, Emit&& emit) {
   const hn::ScalableTag<std::int32_t> di;
@@ -105,37 +107,43 @@ HWY_INLINE bool NarrowRowSpans(const Triangle& tri, int ya, int yb, int xa, int 
                                 hn::And(hn::Lt(E[1], bound[1]), hn::Lt(E[2], bound[2]))));
     if (!hn::AllFalse(di, inside)) {
       const int lo = xa + static_cast<int>(hn::FindKnownFirstTrue(di, inside));
-      emit(y, lo, lo + static_cast<int>(hn::CountTrue(di, inside)) - 1);
+      emit(y, lo, lo + static_cast<int>(hn::CountTrue(di, inside)) - 1, inside);
     }
     for (int e = 0; e < 3; ++e) E[e] = hn::Add(E[e], row_step[e]);
   }
   return true;
 }
 
-// Finds the row spans of `tri` in the tile (exact integers: NarrowRowSpans for a triangle
-// one vector wide; else span.hpp's RowSpans from kWalkedRows rows on, whose set-up costs what
-// row_span's divisions on two rows do), appends them to the scratch's span list and calls
-// body(span) for each.
+// The pixels of `tri` in the tile: rows [ya, yb] × columns [xa, xb].
+struct TileCrop {
+  int ya, yb, xa, xb;
+};
+inline TileCrop CropToTile(const Triangle& tri, const TileRect& r) {
+  return {std::max(tri.y0, r.y0), std::min(tri.y1, r.y1), std::max(tri.x0, r.x0),
+          std::min(tri.x1, r.x1)};
+}
+
+// The row spans of `tri` in the tile by span.hpp (for a triangle wider than NarrowRowSpans
+// takes): RowSpans from kWalkedRows rows on, whose set-up costs what row_span's divisions on
+// two rows do, else row_span per row; each appended to the scratch's span list and passed to
+// body(span).
 inline constexpr int kWalkedRows = 4;
 template <class Body>
-HWY_INLINE void ForEachRowSpan(const Triangle& tri, const TileRect& r, TileScratch& s,
-                               Body&& body) {
-  const int ya = std::max(tri.y0, r.y0), yb = std::min(tri.y1, r.y1);
-  const int xa = std::max(tri.x0, r.x0), xb = std::min(tri.x1, r.x1);
+HWY_INLINE void ForEachWideRowSpan(const Triangle& tri, const TileCrop& c, TileScratch& s,
+                                   Body&& body) {
   auto emit = [&](int y, int lo, int hi) {
     s.spans.push_back({y, lo, hi});
     body(s.spans.back());
   };
-  if (NarrowRowSpans(tri, ya, yb, xa, xb, emit)) return;
   int lo, hi;
-  if (yb - ya >= kWalkedRows) {  // many rows: the bounds carried from row to row
-    detail::RowSpans rows(tri, ya, xa, xb);
-    for (int y = ya; y <= yb; ++y)
+  if (c.yb - c.ya >= kWalkedRows) {  // many rows: the bounds carried from row to row
+    detail::RowSpans rows(tri, c.ya, c.xa, c.xb);
+    for (int y = c.ya; y <= c.yb; ++y)
       if (rows.next(lo, hi)) emit(y, lo, hi);
     return;
   }
-  for (int y = ya; y <= yb; ++y)
-    if (detail::row_span(tri, y, xa, xb, lo, hi)) emit(y, lo, hi);
+  for (int y = c.ya; y <= c.yb; ++y)
+    if (detail::row_span(tri, y, c.xa, c.xb, lo, hi)) emit(y, lo, hi);
 }
 
 // Writes every channel of rows [ya, yb] of the tile r from its buffers b: colour where
@@ -251,15 +259,25 @@ inline void PrefetchEntry(const detail::Frame& f, const detail::Frame::Bin& bin,
   if (attributes) hwy::Prefetch(f.attributes.data() + t.attr);
 }
 
+// Pass 1 over a tile's bin: per triangle its row spans (kept for pass 2), then per vector
+// of a span's pixels w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not
+// depend on it), the near/far test and the depth test. PlaneAt's offsets are x − lo for the
+// span's first pixel lo wherever the vector starts, so a pixel's depth has the same bits
+// for the narrow triangles (one vector per row, from the crop's first column, under the
+// row's inside mask) as for the others (vectors from lo on).
 inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin,
                            const TileRect& r, TileScratch& s) {
   detail::TileBuffers& buf = *s.tile;
-  const hn::ScalableTag<float> d;
-  const hn::RebindToUnsigned<decltype(d)> du;
+  using D = hn::ScalableTag<float>;
+  const D d;
+  const hn::RebindToUnsigned<D> du;
+  const hn::RebindToSigned<D> di;
   std::fill(buf.depth, buf.depth + detail::kTilePixels, std::numeric_limits<float>::infinity());
   std::fill(buf.id, buf.id + detail::kTilePixels, 0u);
   const auto one = hn::Set(d, 1.0f);
   const auto near_plane = hn::Set(d, f.near_plane), far_plane = hn::Set(d, f.far_plane);
+  const VF<D> iota = hn::Iota(d, 0.0f);
+  static_assert(hn::MaxLanes(d) == hn::MaxLanes(di), "NarrowRowSpans' masks are float masks");
   s.spans.clear();
   s.span_start.clear();
   SchedulePendingRows(s, bin.size());
@@ -271,17 +289,27 @@ inline void VisibilityPass(const detail::Frame& f, const detail::Frame::Bin& bin
     const auto id = hn::Set(du, tri.id + 1);
     const Plane q_sum = detail::depth_plane(tri);
     s.span_start.push_back(static_cast<std::uint32_t>(s.spans.size()));
-    ForEachRowSpan(tri, r, s, [&](const detail::SpanRow& row) {
+    // The depth test of the lanes m of a vector from pixel (x, y) on, w their depths.
+    auto depth_test = [&](int x, int y, VF<D> w, hn::Mask<D> m) {
+      float* z = buf.depth + r.local(x, y);
+      m = hn::And(hn::And(m, hn::Lt(w, hn::LoadU(d, z))),
+                  hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
+      hn::BlendedStore(w, m, d, z);
+      hn::BlendedStore(id, hn::RebindMask(du, m), du, buf.id + r.local(x, y));
+    };
+    const TileCrop c = CropToTile(tri, r);
+    const bool narrow = NarrowRowSpans(tri, c.ya, c.yb, c.xa, c.xb,
+                                       [&](int y, int lo, int hi, auto inside) {
+      s.spans.push_back({y, lo, hi});
+      const auto q_row = PlaneRowAt(d, q_sum, y, lo);
+      const VF<D> dx = hn::Sub(iota, hn::Set(d, static_cast<float>(lo - c.xa)));
+      depth_test(c.xa, y, hn::Div(one, PlaneAt(q_row, dx)), hn::RebindMask(d, inside));
+    });
+    if (narrow) continue;
+    ForEachWideRowSpan(tri, c, s, [&](const detail::SpanRow& row) {
       const auto q_row = PlaneRowAt(d, q_sum, row.y, row.lo);
-      const int y = row.y;
-      ForEachVectorOfSpan(d, row, [&](int x, auto dx, auto in_span) {
-        // w = 1/Σ b_i/w_i, correctly rounded (in both modes: coverage must not depend on it).
-        const auto w = hn::Div(one, PlaneAt(q_row, dx));
-        float* z = buf.depth + r.local(x, y);
-        const auto m = hn::And(hn::And(in_span, hn::Lt(w, hn::LoadU(d, z))),
-                               hn::And(hn::Ge(w, near_plane), hn::Le(w, far_plane)));
-        hn::BlendedStore(w, m, d, z);
-        hn::BlendedStore(id, hn::RebindMask(du, m), du, buf.id + r.local(x, y));
+      ForEachVectorOfSpan(d, row, [&](int x, VF<D> dx, auto in_span) {
+        depth_test(x, row.y, hn::Div(one, PlaneAt(q_row, dx)), in_span);
       });
     });
   }

@@ -140,7 +140,7 @@ int NarrowRowSpansInto(const Triangle& tri, int ya, int yb, int xa, int xb,
                        detail::SpanRow* out) {
   int n = 0;
   const bool narrow =
-      NarrowRowSpans(tri, ya, yb, xa, xb, [&](int y, int lo, int hi) { out[n++] = {y, lo, hi}; });
+      NarrowRowSpans(tri, ya, yb, xa, xb, [&](int y, int lo, int hi, auto) { out[n++] = {y, lo, hi}; });
   return narrow ? n : -1;
 }
 
