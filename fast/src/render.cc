@@ -23,6 +23,35 @@
 HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
 
+// Vertices [v, end) rounded to float into the SoA channels to[0..5] (p then n, at the
+// vertex's index), as many as fill whole vectors of doubles; returns the first one left.
+// A vertex is two 3-vectors, so a 3-way de-interleave of two vectors' worth gives each
+// component of p in the even lanes and of n in the odd ones; each is rounded once
+// (DemoteTo, round to nearest: static_cast<float>'s bits).
+inline std::size_t VerticesToFloatSoA(const detail::WorldVertex* vertices, std::size_t v,
+                                      std::size_t end, float* const to[6]) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)vertices, (void)end, (void)to;
+  return v;
+#else
+  const hn::ScalableTag<double> dd;
+  const hn::Rebind<float, decltype(dd)> df;
+  const std::size_t N = hn::Lanes(dd);  // vertices per step
+  static_assert(sizeof(detail::WorldVertex) == 6 * sizeof(double), "p, n: six doubles");
+  for (; v + N <= end; v += N) {
+    const double* from = vertices[v].p.data();
+    hn::Vec<decltype(dd)> lo[3], hi[3];  // vertices v .. v + N/2 − 1, then the rest
+    hn::LoadInterleaved3(dd, from, lo[0], lo[1], lo[2]);
+    hn::LoadInterleaved3(dd, from + 3 * N, hi[0], hi[1], hi[2]);
+    for (int k = 0; k < 3; ++k) {
+      hn::StoreU(hn::DemoteTo(df, hn::ConcatEven(dd, hi[k], lo[k])), df, to[k] + v);
+      hn::StoreU(hn::DemoteTo(df, hn::ConcatOdd(dd, hi[k], lo[k])), df, to[3 + k] + v);
+    }
+  }
+  return v;
+#endif
+}
+
 // Lights every flat face (at p0, face normal) and Gouraud vertex of the frame, SIMD over the
 // vertices, with the draw's own kernel: in parallel over blocks of whole vectors (lanes are
 // independent, so the colours do not depend on the blocks), through the frame's SoA buffer.
@@ -43,7 +72,10 @@ void LightVertices(detail::Frame& f) {
                       [&](const tbb::blocked_range<std::size_t>& blocks) {
       for (std::size_t block = blocks.begin(); block != blocks.end(); ++block) {
         const std::size_t first = block * kBlock, last = std::min(padded, first + kBlock);
-        for (std::size_t v = first; v < last; ++v)
+        float* to[6];
+        for (int k = 0; k < 6; ++k) to[k] = soa.data() + k * padded;
+        for (std::size_t v = VerticesToFloatSoA(draw.vertices.data(), first, std::min(last, n), to);
+             v < last; ++v)
           for (int k = 0; k < 3; ++k) {  // padding lanes: the last vertex again
             const detail::WorldVertex& wv = draw.vertices[std::min(v, n - 1)];
             soa[k * padded + v] = static_cast<float>(wv.p[k]);
