@@ -364,8 +364,8 @@ bool project_vertices(const Frame& f, const Draw& draw, const VertexKernels* ker
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       bool behind = false;
                       if (kernels != nullptr) {
-                        behind = kernels->project(f, draw.positions.data() + r.begin(), r.size(),
-                                         out + r.begin());
+                        behind = kernels->project(f, draw.positions.data() + r.begin(),
+                                                  r.size(), out + r.begin());
                       } else {
                         for (std::size_t v = r.begin(); v != r.end(); ++v) {
                           out[v] = project_vertex(f, draw.positions[v]);
