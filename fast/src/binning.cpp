@@ -37,13 +37,33 @@ void bin_triangles(Frame& frame) {
   std::vector<std::uint32_t>& cursor = frame.bin_cursor;
   cursor.assign(chunks * tiles, 0u);
   const auto tiles_x = static_cast<std::size_t>(frame.tiles_x);
+  // Consecutive triangles of one tile alone (a mesh's neighbours) are counted and placed as a
+  // run kept in registers: incremented in memory, each would wait for the previous one's
+  // store. A box of one tile is a run's; any other flushes the run first.
+  constexpr std::size_t kNone = ~std::size_t{0};
+  auto single_tile = [tiles_x](const TileBox& box) {
+    return box[0] == box[2] && box[1] == box[3] ? std::size_t{box[1]} * tiles_x + box[0] : kNone;
+  };
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
     std::uint32_t* count = cursor.data() + c * tiles;
     const std::size_t last = std::min(n, (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < last; ++i)
-      for_each_tile(frame.tile_box[i], [&](std::uint32_t ty, std::uint32_t tx) {
-        ++count[std::size_t{ty} * tiles_x + tx];
-      });
+    std::size_t run_tile = kNone;
+    std::uint32_t run = 0;
+    for (std::size_t i = c * kChunk; i < last; ++i) {
+      const std::size_t t = single_tile(frame.tile_box[i]);
+      if (t != kNone && t == run_tile) {
+        ++run;
+        continue;
+      }
+      if (run_tile != kNone) count[run_tile] += run;
+      run_tile = t;
+      run = 1;
+      if (t == kNone)
+        for_each_tile(frame.tile_box[i], [&](std::uint32_t ty, std::uint32_t tx) {
+          ++count[std::size_t{ty} * tiles_x + tx];
+        });
+    }
+    if (run_tile != kNone) count[run_tile] += run;
   });
   frame.bin_start.assign(tiles + 1, 0u);
   std::uint32_t total = 0;
@@ -59,12 +79,26 @@ void bin_triangles(Frame& frame) {
   frame.bin_items.resize(total);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
     std::uint32_t* next = cursor.data() + c * tiles;
+    std::uint32_t* items = frame.bin_items.data();
     const std::size_t last = std::min(n, (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < last; ++i)
+    std::size_t run_tile = kNone;
+    std::uint32_t at = 0;  // the run's next position in its bin
+    for (std::size_t i = c * kChunk; i < last; ++i) {
+      const std::size_t t = single_tile(frame.tile_box[i]);
+      if (t == kNone || t != run_tile) {
+        if (run_tile != kNone) next[run_tile] = at;
+        run_tile = t;
+        if (t != kNone) at = next[t];
+      }
+      if (t != kNone) {
+        items[at++] = static_cast<std::uint32_t>(i);
+        continue;
+      }
       for_each_tile(frame.tile_box[i], [&](std::uint32_t ty, std::uint32_t tx) {
-        frame.bin_items[next[std::size_t{ty} * tiles_x + tx]++] =
-            static_cast<std::uint32_t>(i);
+        items[next[std::size_t{ty} * tiles_x + tx]++] = static_cast<std::uint32_t>(i);
       });
+    }
+    if (run_tile != kNone) next[run_tile] = at;
   });
 }
 

@@ -8,10 +8,11 @@ add_executable(fast_tests
   clip_test.cpp
   span_test.cpp
   setup_test.cpp
-  vertices_test.cpp)
-# clip_test.cpp, span_test.cpp, setup_test.cpp and vertices_test.cpp check internal
-# functions of the set-up and the rasterizer directly (fast/src/clip.hpp, span.hpp,
-# vertex_math.hpp).
+  vertices_test.cpp
+  binning_test.cpp)
+# clip_test.cpp, span_test.cpp, setup_test.cpp, vertices_test.cpp and binning_test.cpp
+# check internal functions of the set-up and the rasterizer directly (fast/src/clip.hpp,
+# span.hpp, vertex_math.hpp, binning.cpp).
 target_include_directories(fast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/fast/src)
 target_link_libraries(fast_tests PRIVATE shadeproof::fast shadeproof::model GTest::gtest_main
