@@ -153,11 +153,8 @@ void world_vertices(Draw& draw, const Vec3& eye, const VertexKernels* kernels) {
   draw.vertices.resize(count);
   if (given != nullptr) {
     // By the inverse transpose of the transform's upper 3×3, renormalised.
-    const Eigen::Matrix3d normal_matrix =
-        object.transform.topLeftCorner<3, 3>().inverse().transpose();
-    LinearRows linear;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) linear.m[i][j] = normal_matrix(i, j);
+    const LinearRows linear =
+        linear_rows(object.transform.topLeftCorner<3, 3>().inverse().transpose());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         if (kernels != nullptr) {

@@ -24,6 +24,16 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class D>
 using VF = hn::Vec<D>;
 
+// Lanes as bits: bit k of the result is lane k of m.
+template <class D>
+HWY_INLINE std::uint32_t MaskBits(D d, hn::Mask<D> m) {
+  std::uint8_t bits[8] = {};
+  hn::StoreMaskBits(d, m, bits);
+  std::uint32_t out = 0;
+  for (std::size_t i = 0; i < (hn::Lanes(d) + 7) / 8; ++i) out |= std::uint32_t{bits[i]} << (8 * i);
+  return out;
+}
+
 template <class D>
 struct V3 {
   VF<D> x, y, z;

@@ -16,6 +16,7 @@
 
 #include "frame.hpp"
 #include "hwy/highway.h"
+#include "kernels-inl.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -25,16 +26,6 @@ HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
 
 namespace hn = hwy::HWY_NAMESPACE;
-
-// Lanes as bits: bit k of the result is lane k of m.
-template <class D>
-HWY_INLINE std::uint32_t MaskBits(D d, hn::Mask<D> m) {
-  std::uint8_t bits[8] = {};
-  hn::StoreMaskBits(d, m, bits);
-  std::uint32_t out = 0;
-  for (std::size_t i = 0; i < (hn::Lanes(d) + 7) / 8; ++i) out |= std::uint32_t{bits[i]} << (8 * i);
-  return out;
-}
 
 // Sets up triangles [first, first + n) of `draw` (n ≤ kSetupBatch), whose vertices are
 // projected[tri[k]]: lane k of `out` is triangle first + k.

@@ -32,6 +32,12 @@ inline AffineRows affine_rows(const model::Mat4& t) {
     for (int j = 0; j < 4; ++j) a.m[i][j] = t(i, j);
   return a;
 }
+inline LinearRows linear_rows(const Eigen::Matrix3d& m) {
+  LinearRows l;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) l.m[i][j] = m(i, j);
+  return l;
+}
 
 // World position M·(p, 1): (r·p) + t per row.
 inline model::Vec3 world_position(const AffineRows& a, const model::Vec3& p) {

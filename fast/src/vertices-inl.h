@@ -12,6 +12,7 @@
 
 #include "frame.hpp"
 #include "hwy/highway.h"
+#include "kernels-inl.h"
 #include "vertex_math.hpp"
 
 #include <cstddef>
@@ -100,7 +101,6 @@ inline bool ProjectVertices(const detail::Frame& f, const model::Vec3* positions
   const VD height = hn::Set(d, static_cast<double>(f.height));
   const VD clip = hn::Set(d, f.clip_near);
   alignas(64) double view[3][kMaxLanes], snapped[2][kMaxLanes];
-  alignas(8) std::uint8_t behind_bits[8], inside_bits[8];
   bool any_behind = false;
   std::size_t v = 0;
   for (; v + N <= n; v += N) {
@@ -123,15 +123,14 @@ inline bool ProjectVertices(const detail::Frame& f, const model::Vec3* positions
     hn::Store(vw, d, view[2]);
     hn::Store(fx, d, snapped[0]);
     hn::Store(fy, d, snapped[1]);
-    hn::StoreMaskBits(d, behind, behind_bits);
-    hn::StoreMaskBits(d, inside, inside_bits);
+    const std::uint32_t behind_bits = MaskBits(d, behind), inside_bits = MaskBits(d, inside);
     for (std::size_t k = 0; k < N; ++k) {
       detail::ProjectedVertex& p = out[v + k];
       p.x = view[0][k];
       p.y = view[1][k];
       p.w = view[2][k];
-      p.behind = (behind_bits[k / 8] >> (k % 8)) & 1;
-      const bool in = (inside_bits[k / 8] >> (k % 8)) & 1;
+      p.behind = (behind_bits >> k) & 1;
+      const bool in = (inside_bits >> k) & 1;
       p.outside = !p.behind && !in;
       const bool snapped_here = !p.behind && in;
       p.X = snapped_here ? static_cast<std::int32_t>(snapped[0][k]) : 0;
