@@ -32,6 +32,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Bit for bit (so −0 ≠ +0, and a NaN equals only the same NaN).
 bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), 24) == 0; }
 
+// Every field bit for bit.
+bool same_projection(const detail::ProjectedVertex& a, const detail::ProjectedVertex& b) {
+  return std::memcmp(&a.x, &b.x, 8) == 0 && std::memcmp(&a.y, &b.y, 8) == 0 &&
+         std::memcmp(&a.w, &b.w, 8) == 0 && a.X == b.X && a.Y == b.Y && a.behind == b.behind &&
+         a.outside == b.outside;
+}
+
 // Random vectors of mixed magnitudes, every few a special component.
 std::vector<Vec3> mixed_vectors(std::size_t n, std::uint32_t seed) {
   std::mt19937_64 rng(seed);
@@ -160,14 +167,10 @@ TEST(VertexKernels, ProjectionGivesTheScalarBitsOnEveryTarget) {
       for (std::size_t v = 0; v < n; ++v) {
         const detail::ProjectedVertex e = detail::project_vertex(f, in[v]);
         const detail::ProjectedVertex& p = out[v];
-        const std::string where = "vertex " + std::to_string(v) + " of " + std::to_string(n);
-        ASSERT_EQ(std::memcmp(&p.x, &e.x, 8), 0) << where;
-        ASSERT_EQ(std::memcmp(&p.y, &e.y, 8), 0) << where;
-        ASSERT_EQ(std::memcmp(&p.w, &e.w, 8), 0) << where;
-        ASSERT_EQ(p.behind, e.behind) << where;
-        ASSERT_EQ(p.outside, e.outside) << where << " at w = " << e.w;
-        ASSERT_EQ(p.X, e.X) << where;
-        ASSERT_EQ(p.Y, e.Y) << where;
+        ASSERT_TRUE(same_projection(p, e))
+            << "vertex " << v << " of " << n << ": w = " << p.w << " / " << e.w << ", X = " << p.X
+            << " / " << e.X << ", Y = " << p.Y << " / " << e.Y << ", behind " << p.behind
+            << " / " << e.behind << ", outside " << p.outside << " / " << e.outside;
         expected_any = expected_any || e.behind;
         behind += e.behind;
         edge += !e.behind && (std::abs(e.X) == (1 << 24) - 1 || std::abs(e.Y) == (1 << 24) - 1);
@@ -243,11 +246,7 @@ TEST(VertexKernels, FrameStagesGiveTheScalarPathsBits) {
     ASSERT_EQ(f.projected.size(), b.positions.size());
     ASSERT_EQ(f.projected.size(), scalar.projected.size());
     for (std::size_t v = 0; v < f.projected.size(); ++v) {
-      const detail::ProjectedVertex &p = f.projected[v], &e = scalar.projected[v];
-      ASSERT_TRUE(std::memcmp(&p.x, &e.x, 8) == 0 && std::memcmp(&p.y, &e.y, 8) == 0 &&
-                  std::memcmp(&p.w, &e.w, 8) == 0 && p.X == e.X && p.Y == e.Y &&
-                  p.behind == e.behind && p.outside == e.outside)
-          << "projected vertex " << v;
+      ASSERT_TRUE(same_projection(f.projected[v], scalar.projected[v])) << "projected vertex " << v;
     }
     EXPECT_EQ(f.counters.set_up, scalar.counters.set_up);
     EXPECT_GT(f.counters.set_up, 500u);  // the grid is on screen
