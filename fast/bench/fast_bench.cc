@@ -16,6 +16,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -81,19 +82,28 @@ void BM_ShadeKernel(benchmark::State& state, Target target, detail::SpecKind spe
   detail::Draw& draw = f.draws[0];
   draw.params.spec = spec;
   draw.key.spec = spec;
-  const std::size_t n = 4096;
-  std::vector<float> data(9 * n);
+  // The points as the rasterizer queues them: a triangle's points share its anchor and
+  // differ by their offsets; groups of 512 here (scene (a), 8 lights: 97.7% of the kernel's
+  // 16-lane vectors hold one anchor, ~31 vectors per anchor).
+  const std::size_t n = 4096, group = 512;
+  std::vector<float> data(12 * n);
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> u(-1, 1);
+  float anchor[3] = {0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     const float x = u(rng), y = u(rng), z = 1.5f - 0.3f * std::abs(u(rng));
-    data[i] = x, data[n + i] = y, data[2 * n + i] = z - 3;  // eye-relative
+    const float p[3] = {x, y, z - 3};  // eye-relative
+    if (i % group == 0) std::copy(p, p + 3, anchor);
+    for (std::size_t k = 0; k < 3; ++k) {
+      data[k * n + i] = anchor[k];
+      data[(6 + k) * n + i] = p[k] - anchor[k];
+    }
     data[3 * n + i] = x, data[4 * n + i] = y, data[5 * n + i] = z;
   }
-  const float* in[9] = {};  // no offsets
+  const float* in[9];
   float* out[3];
-  for (int k = 0; k < 6; ++k) in[k] = data.data() + k * n;
-  for (int k = 0; k < 3; ++k) out[k] = data.data() + (6 + k) * n;
+  for (int k = 0; k < 9; ++k) in[k] = data.data() + k * n;
+  for (int k = 0; k < 3; ++k) out[k] = data.data() + (9 + k) * n;
   for (auto _ : state) {
     b->shade_points(draw.key, draw.params, n, in, out);
     benchmark::ClobberMemory();

@@ -16,6 +16,8 @@
 #include "kernels-inl.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -196,6 +198,54 @@ inline constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::
 // further 5%).
 inline constexpr std::size_t kLightGroup = 4;
 
+// The accurate kernel's first part of S − P per light, fl(S) − A and its rounding error
+// (TwoSum), depends on the anchor A alone, which the points of one triangle share: for a
+// vector whose lanes hold one anchor (the same bits in every lane) it is formed once per
+// anchor and light in one-lane vectors, by the same operations as in the lanes (the same
+// bits), and read from here while the anchor stays; other vectors form it lane by lane
+// (measured, scene (a) with 8 lights: 97.7% of the vectors hold one anchor, ~31 vectors per
+// anchor; the accurate frame 12.5 → 11.6 ms). The grouped kernels only: with fewer lights,
+// and in the fast mode (three subtractions a light), it measured no faster (1 light: 2%
+// slower). Draws with more lights than the cache holds form it lane by lane.
+inline constexpr std::size_t kAnchorCacheLights = 16;
+struct AnchorCache {
+  bool valid = false;
+  std::uint32_t anchor[3] = {0, 0, 0};  // A's bits
+  float hi[kAnchorCacheLights][3], err[kAnchorCacheLights][3];  // fl(S) − A, its error
+};
+
+// Whether the lanes of A hold one anchor, bit for bit; if so the cache holds its differences
+// (formed now if A changed).
+template <class D>
+HWY_INLINE bool UniformAnchor(D, const DrawParams& p, const float* const* in, std::size_t i,
+                              const V3<D>& A, AnchorCache& cache) {
+  const hn::RebindToUnsigned<D> du;
+  std::uint32_t bits[3];
+  for (int k = 0; k < 3; ++k) std::memcpy(&bits[k], in[k] + i, sizeof(float));
+  const auto same = hn::And(hn::Eq(hn::BitCast(du, A.x), hn::Set(du, bits[0])),
+                            hn::And(hn::Eq(hn::BitCast(du, A.y), hn::Set(du, bits[1])),
+                                    hn::Eq(hn::BitCast(du, A.z), hn::Set(du, bits[2]))));
+  if (!hn::AllTrue(du, same)) return false;
+  if (cache.valid && bits[0] == cache.anchor[0] && bits[1] == cache.anchor[1] &&
+      bits[2] == cache.anchor[2])
+    return true;
+  const hn::CappedTag<float, 1> d1;
+  for (std::size_t j = 0; j < p.lights.size(); ++j) {
+    const DrawLight& light = p.lights[j];
+    if (light.directional) continue;
+    for (int k = 0; k < 3; ++k) {
+      const auto S = hn::Set(d1, light.position[k]);
+      const auto a = hn::Set(d1, in[k][i]);
+      const auto hi = hn::Sub(S, a);
+      cache.hi[j][k] = hn::GetLane(hi);
+      cache.err[j][k] = hn::GetLane(TwoSumError<decltype(d1)>(S, hn::Neg(a), hi));
+    }
+  }
+  cache.valid = true;
+  for (int k = 0; k < 3; ++k) cache.anchor[k] = bits[k];
+  return true;
+}
+
 // Shades n points (n a multiple of the vector length): in = {Ax, Ay, Az, Nx, Ny, Nz, Ox, Oy,
 // Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
 // anchor A and a small offset O, so that S − P = (S − A) − O keeps its relative accuracy
@@ -210,8 +260,11 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
   const D d;
   const std::size_t N = hn::Lanes(d);
   const VF<D> zero = hn::Zero(d);
+  AnchorCache cache;
+  const bool cached = kAccurate && kGrouped && p.lights.size() <= kAnchorCacheLights;
   for (std::size_t i = 0; i < n; i += N) {
     const V3<D> A = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
+    const bool uniform = cached && UniformAnchor(d, p, in, i, A, cache);
     const V3<D> O = in[6] == nullptr ? V3<D>{zero, zero, zero}
                                      : V3<D>{hn::LoadU(d, in[6] + i), hn::LoadU(d, in[7] + i),
                                              hn::LoadU(d, in[8] + i)};
@@ -259,8 +312,9 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
     // One light up to its specular factor: the attenuation, the ambient and diffuse terms,
     // N·L, and L or S − P (prepared) as the specular needs them.
     // Ls: accurate, S − P (or the direction) prepared for its cosine.
-    auto light_terms = [&](const DrawLight& light, V3<D>& L, ScaledVector<D>& Ls, VF<D>& att,
+    auto light_terms = [&](std::size_t index, V3<D>& L, ScaledVector<D>& Ls, VF<D>& att,
                            VF<D>& NoL, V3<D>& term) SHADEPROOF_INLINE_LAMBDA {
+      const DrawLight& light = p.lights[index];
       V3<D> to_light_lo = {zero, zero, zero};
       att = hn::Set(d, 1.0f);
       if (light.directional) {
@@ -279,12 +333,19 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
           // the light grazes the surface, and |S − P| when the light nearly touches it. The
           // sum is then renormalised (TwoSum again) so that |low part| ≤ ½ ulp of the high.
           // Prepared once for its cosine, its length and (where needed) its unit vector.
-          const V3<D> D_hi = Sub3<D>(S, A);
-          const V3<D> NegA = Neg3<D>(A);
-          const V3<D> rest = Add3<D>(Sub3<D>(S_lo, O),
-                                     V3<D>{TwoSumError<D>(S.x, NegA.x, D_hi.x),
-                                           TwoSumError<D>(S.y, NegA.y, D_hi.y),
-                                           TwoSumError<D>(S.z, NegA.z, D_hi.z)});
+          V3<D> D_hi, D_err;
+          if (kAccurate && kGrouped && uniform) {  // one anchor in every lane: from the cache
+            const float* hi = cache.hi[index];
+            const float* err = cache.err[index];
+            D_hi = {hn::Set(d, hi[0]), hn::Set(d, hi[1]), hn::Set(d, hi[2])};
+            D_err = {hn::Set(d, err[0]), hn::Set(d, err[1]), hn::Set(d, err[2])};
+          } else {
+            D_hi = Sub3<D>(S, A);
+            const V3<D> NegA = Neg3<D>(A);
+            D_err = {TwoSumError<D>(S.x, NegA.x, D_hi.x), TwoSumError<D>(S.y, NegA.y, D_hi.y),
+                     TwoSumError<D>(S.z, NegA.z, D_hi.z)};
+          }
+          const V3<D> rest = Add3<D>(Sub3<D>(S_lo, O), D_err);
           const V3<D> to_light = Add3<D>(D_hi, rest);
           to_light_lo = {TwoSumError<D>(D_hi.x, rest.x, to_light.x),
                          TwoSumError<D>(D_hi.y, rest.y, to_light.y),
@@ -367,14 +428,14 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
           for (std::size_t j = 0; j < G; ++j) {
             V3<D> L;
             ScaledVector<D> Ls;
-            light_terms(p.lights[done + j], L, Ls, att[j], NoL[j], term[j]);
+            light_terms(done + j, L, Ls, att[j], NoL[j], term[j]);
             specular_part(j, L, Ls);
           }
         } else {
           V3<D> L[G];
           ScaledVector<D> Ls;  // not formed in the fast mode
           for (std::size_t j = 0; j < G; ++j)
-            light_terms(p.lights[done + j], L[j], Ls, att[j], NoL[j], term[j]);
+            light_terms(done + j, L[j], Ls, att[j], NoL[j], term[j]);
           for (std::size_t j = 0; j < G; ++j) specular_part(j, L[j], Ls);
         }
         if constexpr (!kGeneric && kPowered<kSpec>) {

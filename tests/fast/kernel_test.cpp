@@ -1,0 +1,152 @@
+// The shading kernel (fast/src/shade-inl.h) gives a point the same bits whatever shares its
+// vector: the accurate kernel reads fl(S) − A and its error from its anchor cache where all
+// lanes hold one anchor and forms them lane by lane otherwise. Each point of a batch — runs
+// of one anchor, an anchor returning after another, vectors split between two anchors, ±0
+// and NaN anchors — is compared with the same point shaded alone in a vector whose other
+// lanes hold another anchor (one-lane targets: alone in its own call, a fresh cache), with
+// 13 lights (a group of 8, of 4 and one alone: every group's lights read the cache) and 17
+// (more than the cache holds), on every target and in both modes.
+#include "backend.hpp"
+#include "frame.hpp"
+#include "test_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <array>
+#include <string>
+#include <random>
+#include <vector>
+
+namespace shadeproof::fast::testing {
+namespace {
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A Blinn triangle lit by `lights` lights: attenuated point lights (some near the points,
+// where S − P's low part matters), unattenuated ones and directional ones.
+model::Scene lit_scene(int lights) {
+  model::Scene s = square_view_scene(16);
+  s.viewer = model::Viewer::local;
+  s.objects.push_back(mesh_object({{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, {{0, 1, 2}}));
+  model::Material m;
+  m.specular_model = model::SpecularModel::blinn;
+  m.shininess = 25;
+  m.diffuse = {0.5, 0.6, 0.3};
+  m.specular = {0.3, 0.3, 0.5};
+  s.materials.push_back(m);
+  for (int i = 0; i < lights; ++i) {
+    model::Light l;
+    const double a = 0.7 * i;
+    if (i % 5 == 3) {
+      l.type = model::LightType::directional;
+      l.direction = model::Vec3(std::cos(a), std::sin(a), -1).normalized();
+    } else {
+      const double r = i % 3 == 0 ? 1e-3 : 2.0;
+      l.position = {r * std::cos(a), r * std::sin(a), i % 3 == 0 ? 1e-3 : 1.5};
+      if (i % 2 == 0) l.attenuation = {model::AttenuationForm::polynomial, 1, 0.05, 0.02, false};
+    }
+    l.diffuse = {0.3, 0.3, 0.3};
+    l.specular = {0.2, 0.3, 0.4};
+    s.lights.push_back(l);
+  }
+  return s;
+}
+
+struct Points {
+  std::vector<float> c[9];  // anchor, normal, offset
+  std::size_t size() const { return c[0].size(); }
+  void add(const float anchor[3], const float normal[3], const float offset[3]) {
+    for (int k = 0; k < 3; ++k) {
+      c[k].push_back(anchor[k]);
+      c[3 + k].push_back(normal[k]);
+      c[6 + k].push_back(offset[k]);
+    }
+  }
+};
+
+// Runs of whole vectors of one anchor, an anchor that returns after another, vectors that
+// two anchors share, anchors of ±0 and NaN components; offsets and normals vary by point.
+Points batch(std::size_t lanes) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float anchors[][3] = {{0.25f, -0.5f, -1.0f}, {0.3f, 0.1f, -1.2f}, {0.0f, 0.2f, -0.9f},
+                              {-0.0f, 0.2f, -0.9f},   {0.1f, nan, -1.0f},  {1e-3f, 1e-3f, 1e-3f}};
+  const int sequence[] = {0, 0, 0, 1, 0, 2, 3, 2, 4, 4, 5, 5, 1};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1, 1);
+  Points p;
+  auto add_run = [&](int anchor, std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const float normal[3] = {0.2f * u(rng), 0.2f * u(rng), 1.0f};
+      const float offset[3] = {1e-2f * u(rng), 1e-2f * u(rng), 1e-3f * u(rng)};
+      p.add(anchors[anchor], normal, offset);
+    }
+  };
+  for (const int a : sequence) add_run(a, lanes);
+  if (lanes > 1) {  // vectors of two anchors, split at every lane
+    for (std::size_t split = 1; split < lanes; ++split) {
+      add_run(split % 2 == 0 ? 0 : 1, split);
+      add_run(split % 2 == 0 ? 1 : 0, lanes - split);
+    }
+  }
+  return p;
+}
+
+void shade(const detail::Backend& b, const detail::Draw& draw, const Points& p, std::size_t n,
+           std::vector<float> (&out)[3]) {
+  const float* in[9];
+  float* o[3];
+  for (int k = 0; k < 9; ++k) in[k] = p.c[k].data();
+  for (int k = 0; k < 3; ++k) {
+    out[k].assign(n, -1.0f);
+    o[k] = out[k].data();
+  }
+  b.shade_points(draw.key, draw.params, n, in, o);
+}
+
+TEST(ShadingKernel, APointsBitsDoNotDependOnItsVectorsOtherLanes) {
+  std::size_t compared = 0;
+  for (const Target target : supported_targets()) {
+    const detail::Backend& b = *detail::backend_for(target);
+    const std::size_t lanes = b.lanes;
+    const Points points = batch(lanes);
+    for (const int lights : {13, 17}) {
+      for (const Mode mode : {Mode::accurate, Mode::fast}) {
+        SCOPED_TRACE(std::string(target_name(target)) + ", " + std::to_string(lights) +
+                     " lights, " + (mode == Mode::accurate ? "accurate" : "fast"));
+        const model::Scene scene = lit_scene(lights);
+        const detail::Frame f = detail::prepare_frame(scene, mode, &b.vertices);
+        ASSERT_EQ(f.draws.size(), 1u);
+        const detail::Draw& draw = f.draws[0];
+        std::vector<float> all[3];
+        shade(b, draw, points, points.size(), all);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          // The point in lane 0; the other lanes another anchor (the first lane's plus 1).
+          Points alone;
+          alone.add(std::array<float, 3>{points.c[0][i], points.c[1][i], points.c[2][i]}.data(),
+                    std::array<float, 3>{points.c[3][i], points.c[4][i], points.c[5][i]}.data(),
+                    std::array<float, 3>{points.c[6][i], points.c[7][i], points.c[8][i]}.data());
+          for (std::size_t l = 1; l < lanes; ++l) {
+            const float other[3] = {points.c[0][i] + 1.0f, points.c[1][i], points.c[2][i]};
+            alone.add(other, std::array<float, 3>{0, 0, 1}.data(),
+                      std::array<float, 3>{0, 0, 0}.data());
+          }
+          std::vector<float> one[3];
+          shade(b, draw, alone, lanes, one);
+          for (int k = 0; k < 3; ++k)
+            ASSERT_TRUE(same_bits(all[k][i], one[k][0]))
+                << "point " << i << " channel " << k << ": " << all[k][i] << " in the batch, "
+                << one[k][0] << " alone";
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 0u);
+}
+
+}  // namespace
+}  // namespace shadeproof::fast::testing
