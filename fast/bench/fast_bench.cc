@@ -189,29 +189,33 @@ void BM_ModeRatio(benchmark::State& state, const model::Scene& scene) {
 }
 
 // The set-up stages in double: frame (vertices, normals), triangles, binning (the vertex
-// colours zeroed, not lit).
-void set_up(const model::Scene& scene, detail::Frame& f) {
-  const Backend& b = detail::dispatched_backend();
+// colours zeroed, not lit), by the vertex and set-up kernels of b (the dispatched target's by
+// default).
+void set_up(const model::Scene& scene, detail::Frame& f,
+            const Backend& b = detail::dispatched_backend()) {
   detail::prepare_frame(scene, Mode::accurate, f, &b.vertices);
   for (auto& d : f.draws) {
     d.vertex_colors.assign(d.vertices.size(), {0, 0, 0});
     d.colours_finite = true;
   }
-  detail::setup_triangles(f, b.set_up_batch, &b.vertices);
+  detail::setup_triangles(f, b.frame_set_up_batch(), &b.vertices);
   detail::bin_triangles(f);
 }
 
-// The set-up stages, all threads, the frame reused as Renderer does.
-void BM_Setup(benchmark::State& state, const model::Scene& scene) {
+// The set-up stages, all threads, the frame reused as Renderer does: the dispatched target's
+// kernels, or (BM_Setup/…/TARGET) a given target's.
+void BM_Setup(benchmark::State& state, const model::Scene& scene, const Backend* backend) {
+  const Backend& b = backend != nullptr ? *backend : detail::dispatched_backend();
   detail::Frame f;
-  set_up(scene, f);  // warm-up: first touch of every buffer
+  set_up(scene, f, b);  // warm-up: first touch of every buffer
   for (auto _ : state) {
-    set_up(scene, f);
+    set_up(scene, f, b);
     benchmark::DoNotOptimize(f.bin_items.data());
   }
   state.counters["triangles/s"] = benchmark::Counter(
       static_cast<double>(model::primitive_count(scene)) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate);
+  state.SetLabel(b.name);
 }
 
 // Binning alone: the frame set up once, then bin_triangles repeated.
@@ -248,7 +252,7 @@ void BM_TilePass(benchmark::State& state, const model::Scene& scene, detail::Til
   arena.execute([&] {
     detail::prepare_frame(scene, Mode::fast, w.frame, &b.vertices);
     b.light_vertices(w.frame);
-    detail::setup_triangles(w.frame, b.set_up_batch, &b.vertices);
+    detail::setup_triangles(w.frame, b.frame_set_up_batch(), &b.vertices);
     detail::bin_triangles(w.frame);
     image.resize(w.frame.width, w.frame.height);
     b.tile_pass(w, image, detail::TilePass::visibility_and_shading);  // warm-up
@@ -293,8 +297,10 @@ void register_all() {
                                  Mode::accurate, generic)
         ->Arg(threads)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
   }
-  benchmark::RegisterBenchmark("BM_Setup/sphere", BM_Setup, one)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Setup/tiny_triangles", BM_Setup, tiny)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Setup/sphere", BM_Setup, one, nullptr)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Setup/tiny_triangles", BM_Setup, tiny, nullptr)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_Binning/sphere", BM_Binning, one)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_Binning/tiny_triangles", BM_Binning, tiny)->Unit(benchmark::kMillisecond);
   for (detail::TilePass pass : {detail::TilePass::visibility,
@@ -308,6 +314,9 @@ void register_all() {
   for (Target t : supported_targets()) {
     const std::string tn = target_name(t);
     benchmark::RegisterBenchmark(("BM_FmaPeak/" + tn).c_str(), BM_FmaPeak, t);
+    benchmark::RegisterBenchmark(("BM_Setup/tiny_triangles/" + tn).c_str(), BM_Setup, tiny,
+                                 detail::backend_for(t))
+        ->Unit(benchmark::kMillisecond);
     for (SpecKind spec : {SpecKind::none, SpecKind::phong, SpecKind::blinn,
                           SpecKind::ct_beckmann_schlick, SpecKind::ct_ggx_exact})
       for (bool accurate : {true, false})

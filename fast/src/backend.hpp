@@ -36,6 +36,13 @@ struct Backend {
   int (*narrow_row_spans)(const Triangle& tri, int ya, int yb, int xa, int xb, SpanRow* out);
   std::size_t lanes;  // float32 lanes per vector
   double (*fma_peak_loop)(std::size_t iterations);  // returns a value to keep the loop alive
+  // What frames set triangles up with (setup_triangles): set_up_batch where a vector holds
+  // four doubles or more, else nullptr, the scalar set-up (the same bits). Measured,
+  // BM_Setup/tiny_triangles/TARGET, the batch against the scalar set-up: AVX3 15 against
+  // 25 ms, AVX2 20.6 against 25.4; with two doubles a vector or one, SSE4 33.8 against
+  // 25.5, SSSE3 41.5 against 27.4, the scalar target 33.9 against 28.4.
+  SetUpBatchFn frame_set_up_batch() const { return batch_set_up ? set_up_batch : nullptr; }
+  bool batch_set_up;
 };
 
 // The backend of the target Highway would dispatch to now (respects

@@ -75,7 +75,7 @@ void Renderer::render_into(const model::Scene& scene, const Options& options,
     if (options.generic_kernel)
       for (auto& draw : frame.draws) draw.key.generic = true;
     backend->light_vertices(frame);
-    detail::setup_triangles(frame, backend->set_up_batch, &backend->vertices);
+    detail::setup_triangles(frame, backend->frame_set_up_batch(), &backend->vertices);
     detail::bin_triangles(frame);
     if (image.width != frame.width || image.height != frame.height ||
         image.pixel_count() != static_cast<std::size_t>(frame.width) * frame.height)

@@ -182,7 +182,8 @@ const detail::Backend* GetBackend() {
       {&WorldPositions, &WorldVerticesWithNormals, &ProjectVertices},
       &LightVertices,        &SetUpBatch,           &RenderTiles,
       &TilePassAlone,              &ShadePointsWith,      &NarrowRowSpansInto,
-      hn::Lanes(hn::ScalableTag<float>()),                &FmaPeakLoop};
+      hn::Lanes(hn::ScalableTag<float>()),                &FmaPeakLoop,
+      hn::Lanes(hn::ScalableTag<double>()) >= 4};
   return &backend;
 }
 
