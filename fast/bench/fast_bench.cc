@@ -155,17 +155,20 @@ void BM_Frame(benchmark::State& state, const model::Scene& scene, Mode mode, boo
 // fast then accurate, …), each with its own Renderer after a warm-up frame: the machine's
 // speed drifts by more than the modes differ, and a drift slows both alike here. The time is
 // both frames'; the counters give each mode's mean frame and accurate ÷ fast, the ratio of
-// their total times.
-void BM_ModeRatio(benchmark::State& state, const model::Scene& scene) {
+// their total times. The dispatched target, or (BM_ModeRatio/…/TARGET) a given one.
+void BM_ModeRatio(benchmark::State& state, const model::Scene& scene, Target target) {
   Options o[2];
   o[0].mode = Mode::accurate;
   o[1].mode = Mode::fast;
+  o[0].target = o[1].target = target;
   model::Image image[2];
   Renderer renderer[2];
+  Log log;
   for (int m = 0; m < 2; ++m) {
     o[m].threads = static_cast<int>(state.range(0));
-    renderer[m].render_into(scene, o[m], image[m]);  // warm-up
+    renderer[m].render_into(scene, o[m], image[m], &log);  // warm-up
   }
+  state.SetLabel(log.target);
   double total[2] = {0, 0};
   bool accurate_first = true;
   for (auto _ : state) {
@@ -285,7 +288,8 @@ void register_all() {
   }
   for (const auto& [name, scene] : {std::pair{"sphere_1_light", &one}, {"sphere_8_lights", &eight},
                                      {"tiny_triangles", &tiny}})
-    benchmark::RegisterBenchmark(("BM_ModeRatio/" + std::string(name)).c_str(), BM_ModeRatio, *scene)
+    benchmark::RegisterBenchmark(("BM_ModeRatio/" + std::string(name)).c_str(), BM_ModeRatio,
+                                 *scene, Target::automatic)
         ->Arg(threads)->UseManualTime()->Unit(benchmark::kMillisecond);
   // Specialised against the generic all-features kernel.
   for (bool generic : {false, true}) {
@@ -317,6 +321,9 @@ void register_all() {
     benchmark::RegisterBenchmark(("BM_Setup/tiny_triangles/" + tn).c_str(), BM_Setup, tiny,
                                  detail::backend_for(t))
         ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_ModeRatio/sphere_8_lights/" + tn).c_str(), BM_ModeRatio,
+                                 eight, t)
+        ->Arg(threads)->UseManualTime()->Unit(benchmark::kMillisecond);
     for (SpecKind spec : {SpecKind::none, SpecKind::phong, SpecKind::blinn,
                           SpecKind::ct_beckmann_schlick, SpecKind::ct_ggx_exact})
       for (bool accurate : {true, false})
