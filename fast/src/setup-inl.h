@@ -25,8 +25,6 @@
 HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
 
-namespace hn = hwy::HWY_NAMESPACE;
-
 // Sets up triangles [first, first + n) of `draw` (n ≤ kSetupBatch), whose vertices are
 // projected[tri[k]]: lane k of `out` is triangle first + k.
 inline void SetUpBatch(const detail::Frame& f, std::uint32_t draw_index,

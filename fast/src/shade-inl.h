@@ -260,8 +260,9 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
   const D d;
   const std::size_t N = hn::Lanes(d);
   const VF<D> zero = hn::Zero(d);
+  constexpr bool kCachesAnchors = kAccurate && kGrouped;  // AnchorCache
   AnchorCache cache;
-  const bool cached = kAccurate && kGrouped && p.lights.size() <= kAnchorCacheLights;
+  const bool cached = kCachesAnchors && p.lights.size() <= kAnchorCacheLights;
   for (std::size_t i = 0; i < n; i += N) {
     const V3<D> A = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
     const bool uniform = cached && UniformAnchor(d, p, in, i, A, cache);
@@ -334,7 +335,7 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
           // sum is then renormalised (TwoSum again) so that |low part| ≤ ½ ulp of the high.
           // Prepared once for its cosine, its length and (where needed) its unit vector.
           V3<D> D_hi, D_err;
-          if (kAccurate && kGrouped && uniform) {  // one anchor in every lane: from the cache
+          if (kCachesAnchors && uniform) {  // one anchor in every lane: from the cache
             const float* hi = cache.hi[index];
             const float* err = cache.err[index];
             D_hi = {hn::Set(d, hi[0]), hn::Set(d, hi[1]), hn::Set(d, hi[2])};

@@ -201,16 +201,12 @@ class TriangleBuilder {
     attr = write_attributes(t, corners, attr);
   }
 
-  // Snapped screen position of a view-space point in front of the near plane
-  // (vertex_math.hpp): false outside the guard band.
-  static bool project_one(const Frame& f, const ClipVertex& v, std::int64_t& X, std::int64_t& Y) {
-    return snap_view_point(f, v.x, v.y, v.w, X, Y);
-  }
-
  private:
+  // The snapped screen positions of three view-space points in front of the near plane
+  // (vertex_math.hpp): false when one is outside the guard band.
   bool project(const ClipVertex v[3], std::int64_t X[3], std::int64_t Y[3]) const {
     for (int i = 0; i < 3; ++i)
-      if (!project_one(f_, v[i], X[i], Y[i])) return false;
+      if (!snap_view_point(f_, v[i].x, v[i].y, v[i].w, X[i], Y[i])) return false;
     return true;
   }
 

@@ -22,8 +22,6 @@
 HWY_BEFORE_NAMESPACE();
 namespace shadeproof::fast::HWY_NAMESPACE {
 
-namespace hn = hwy::HWY_NAMESPACE;
-
 namespace vertices {
 
 using DD = hn::ScalableTag<double>;

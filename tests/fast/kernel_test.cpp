@@ -59,7 +59,8 @@ model::Scene lit_scene(int lights) {
 struct Points {
   std::vector<float> c[9];  // anchor, normal, offset
   std::size_t size() const { return c[0].size(); }
-  void add(const float anchor[3], const float normal[3], const float offset[3]) {
+  using F3 = std::array<float, 3>;
+  void add(const F3& anchor, const F3& normal, const F3& offset) {
     for (int k = 0; k < 3; ++k) {
       c[k].push_back(anchor[k]);
       c[3 + k].push_back(normal[k]);
@@ -72,17 +73,16 @@ struct Points {
 // two anchors share, anchors of ±0 and NaN components; offsets and normals vary by point.
 Points batch(std::size_t lanes) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const float anchors[][3] = {{0.25f, -0.5f, -1.0f}, {0.3f, 0.1f, -1.2f}, {0.0f, 0.2f, -0.9f},
-                              {-0.0f, 0.2f, -0.9f},   {0.1f, nan, -1.0f},  {1e-3f, 1e-3f, 1e-3f}};
+  const Points::F3 anchors[] = {{0.25f, -0.5f, -1.0f}, {0.3f, 0.1f, -1.2f}, {0.0f, 0.2f, -0.9f},
+                                {-0.0f, 0.2f, -0.9f},   {0.1f, nan, -1.0f},  {1e-3f, 1e-3f, 1e-3f}};
   const int sequence[] = {0, 0, 0, 1, 0, 2, 3, 2, 4, 4, 5, 5, 1};
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1, 1);
   Points p;
   auto add_run = [&](int anchor, std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) {
-      const float normal[3] = {0.2f * u(rng), 0.2f * u(rng), 1.0f};
-      const float offset[3] = {1e-2f * u(rng), 1e-2f * u(rng), 1e-3f * u(rng)};
-      p.add(anchors[anchor], normal, offset);
+      p.add(anchors[anchor], {0.2f * u(rng), 0.2f * u(rng), 1.0f},
+            {1e-2f * u(rng), 1e-2f * u(rng), 1e-3f * u(rng)});
     }
   };
   for (const int a : sequence) add_run(a, lanes);
@@ -125,15 +125,13 @@ TEST(ShadingKernel, APointsBitsDoNotDependOnItsVectorsOtherLanes) {
         shade(b, draw, points, points.size(), all);
         for (std::size_t i = 0; i < points.size(); ++i) {
           // The point in lane 0; the other lanes another anchor (the first lane's plus 1).
+          auto at = [&](int k) {  // channels k .. k + 2 of point i
+            return Points::F3{points.c[k][i], points.c[k + 1][i], points.c[k + 2][i]};
+          };
           Points alone;
-          alone.add(std::array<float, 3>{points.c[0][i], points.c[1][i], points.c[2][i]}.data(),
-                    std::array<float, 3>{points.c[3][i], points.c[4][i], points.c[5][i]}.data(),
-                    std::array<float, 3>{points.c[6][i], points.c[7][i], points.c[8][i]}.data());
-          for (std::size_t l = 1; l < lanes; ++l) {
-            const float other[3] = {points.c[0][i] + 1.0f, points.c[1][i], points.c[2][i]};
-            alone.add(other, std::array<float, 3>{0, 0, 1}.data(),
-                      std::array<float, 3>{0, 0, 0}.data());
-          }
+          alone.add(at(0), at(3), at(6));
+          for (std::size_t l = 1; l < lanes; ++l)
+            alone.add({points.c[0][i] + 1.0f, points.c[1][i], points.c[2][i]}, {0, 0, 1}, {0, 0, 0});
           std::vector<float> one[3];
           shade(b, draw, alone, lanes, one);
           for (int k = 0; k < 3; ++k)
