@@ -1,8 +1,8 @@
 // The shading kernel (fast/src/shade-inl.h) gives a point the same bits whatever shares its
 // vector: the accurate kernel reads fl(S) − A and its error from its anchor cache where all
 // lanes hold one anchor and forms them lane by lane otherwise. Each point of a batch — runs
-// of one anchor, an anchor returning after another, vectors split between two anchors, ±0
-// and NaN anchors — is compared with the same point shaded alone in a vector whose other
+// of one anchor, an anchor returning after another, anchors one coordinate apart, vectors
+// split between two anchors, ±0 and NaN anchors — is compared with the same point shaded alone in a vector whose other
 // lanes hold another anchor (one-lane targets: alone in its own call, a fresh cache), with
 // 13 lights (a group of 8, of 4 and one alone: every group's lights read the cache) and 17
 // (more than the cache holds), on every target and in both modes.
@@ -69,13 +69,16 @@ struct Points {
   }
 };
 
-// Runs of whole vectors of one anchor, an anchor that returns after another, vectors that
-// two anchors share, anchors of ±0 and NaN components; offsets and normals vary by point.
+// Runs of whole vectors of one anchor, an anchor that returns after another, anchors that
+// differ from the one before in one coordinate only, vectors that two anchors share, anchors
+// of ±0 and NaN components; offsets and normals vary by point.
 Points batch(std::size_t lanes) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const Points::F3 anchors[] = {{0.25f, -0.5f, -1.0f}, {0.3f, 0.1f, -1.2f}, {0.0f, 0.2f, -0.9f},
-                                {-0.0f, 0.2f, -0.9f},   {0.1f, nan, -1.0f},  {1e-3f, 1e-3f, 1e-3f}};
-  const int sequence[] = {0, 0, 0, 1, 0, 2, 3, 2, 4, 4, 5, 5, 1};
+                                {-0.0f, 0.2f, -0.9f},   {0.1f, nan, -1.0f},  {1e-3f, 1e-3f, 1e-3f},
+                                {0.3f, 0.4f, -1.2f},    {0.3f, 0.4f, -0.7f}};
+  // 1 → 6 changes y alone, 6 → 7 and 7 → 6 z alone.
+  const int sequence[] = {0, 0, 0, 1, 0, 2, 3, 2, 4, 4, 5, 5, 1, 6, 7, 6};
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1, 1);
   Points p;
