@@ -2,10 +2,11 @@
 // vector: the accurate kernel reads fl(S) − A and its error from its anchor cache where all
 // lanes hold one anchor and forms them lane by lane otherwise. Each point of a batch — runs
 // of one anchor, an anchor returning after another, anchors one coordinate apart, vectors
-// split between two anchors, ±0 and NaN anchors — is compared with the same point shaded alone in a vector whose other
-// lanes hold another anchor (one-lane targets: alone in its own call, a fresh cache), with
-// 13 lights (a group of 8, of 4 and one alone: every group's lights read the cache) and 17
-// (more than the cache holds), on every target and in both modes.
+// split between two anchors, ±0 and NaN anchors — is compared with the same point shaded
+// alone in a vector whose other lanes hold another anchor (one-lane targets: alone in its
+// own call, a fresh cache), with 13 lights (a group of 8, of 4 and one alone: every group's
+// lights read the cache) and 17 (more than the cache holds), on every target and in both
+// modes.
 #include "backend.hpp"
 #include "frame.hpp"
 #include "test_scenes.hpp"
@@ -134,7 +135,8 @@ TEST(ShadingKernel, APointsBitsDoNotDependOnItsVectorsOtherLanes) {
           Points alone;
           alone.add(at(0), at(3), at(6));
           for (std::size_t l = 1; l < lanes; ++l)
-            alone.add({points.c[0][i] + 1.0f, points.c[1][i], points.c[2][i]}, {0, 0, 1}, {0, 0, 0});
+            alone.add({points.c[0][i] + 1.0f, points.c[1][i], points.c[2][i]}, {0, 0, 1},
+                      {0, 0, 0});
           std::vector<float> one[3];
           shade(b, draw, alone, lanes, one);
           for (int k = 0; k < 3; ++k)
