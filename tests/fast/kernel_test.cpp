@@ -134,9 +134,9 @@ TEST(ShadingKernel, APointsBitsDoNotDependOnItsVectorsOtherLanes) {
           };
           Points alone;
           alone.add(at(0), at(3), at(6));
-          for (std::size_t l = 1; l < lanes; ++l)
-            alone.add({points.c[0][i] + 1.0f, points.c[1][i], points.c[2][i]}, {0, 0, 1},
-                      {0, 0, 0});
+          Points::F3 other = at(0);
+          other[0] += 1.0f;
+          for (std::size_t l = 1; l < lanes; ++l) alone.add(other, {0, 0, 1}, {0, 0, 0});
           std::vector<float> one[3];
           shade(b, draw, alone, lanes, one);
           for (int k = 0; k < 3; ++k)
