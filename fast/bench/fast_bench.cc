@@ -32,21 +32,17 @@ using detail::Backend;
 // counted from the operations it executes (an FMA is 2; add, multiply, sqrt, div, min/max,
 // compare and select 1; conversions, bit operations on exponents and shuffles not counted;
 // an operation on double lanes counts for the two halves, so one per pixel).
-// Accurate 155: S − P as a TwoSum pair 42; its preparation for the cosine (max|·|, scaling,
-// length) 11 and |S − P| 1; attenuation 6; N·L by CosineBetween (DotCompensated 25, the low
-// part 7, lengths, guards and the division 7) 39; Lambert and the ambient/diffuse terms 7;
-// W = |S − P|·V + (S − P) 6; δ = |ℓN − W|²/(2‖W‖²) 19; the power 10 (compare and two
-// selects, 1 − δ, six products in double; its δ ≥ 1 test also zeroes N·H ≤ 0); N·L > 0 with
-// its select 2; the specular terms 6 and the sum 6.
-// With four lights or more (the grouped kernel), where a vector's lanes share one anchor
-// (every vector here), the TwoSum pair's first part, fl(S) − A and its error (18), comes from
-// the kernel's per-anchor cache: 137.
+// Accurate 84: S − P in double 3, N·(S − P) and |S − P|² in double 5 each; the range test of
+// |S − P|² 2; |S − P| 1; attenuation 6; N·L (the guards, the lengths' product and the
+// division) 6; Lambert and the ambient/diffuse terms 7; W = |S − P|·V + (S − P) 6;
+// δ = |ℓN − W|²/(2‖W‖²) 19; the power 10 (compare and two selects, 1 − δ, six products in
+// double; its δ ≥ 1 test also zeroes N·H ≤ 0); N·L > 0 with its select 2; the specular terms
+// 6 and the sum 6.
 // Fast 95: S − P 9; its normalisation with the length 17; attenuation 11; N·L 5; Lambert and
 // the terms 7; L + V 3, H = (L + V)/‖L + V‖ 14 (no guard for L + V = 0), N·H 5; δ 1; the
 // power 9 (the floor's compare and select, which also zero N·H ≤ 0, 1 − δ, six products in
 // float); N·L > 0 with its select 2; the terms 6 and the sum 6.
-constexpr double kBlinnFlopsAccurate = 155;
-constexpr double kBlinnFlopsAccurateGrouped = 137;
+constexpr double kBlinnFlopsAccurate = 84;
 constexpr double kBlinnFlopsFast = 95;
 
 // This thread's CPU time in seconds: the peak is then measured like the kernel's rate (CPU
@@ -117,9 +113,7 @@ void BM_ShadeKernel(benchmark::State& state, Target target, detail::SpecKind spe
   if (spec == detail::SpecKind::blinn) {
     static std::map<Target, double> peak;
     if (!peak.count(target)) peak[target] = fma_peak_flops(*b);
-    const double flops = !accurate ? kBlinnFlopsFast
-                         : lights >= 4 ? kBlinnFlopsAccurateGrouped  // shade-inl.h, kLightGroup
-                                       : kBlinnFlopsAccurate;
+    const double flops = accurate ? kBlinnFlopsAccurate : kBlinnFlopsFast;
     state.counters["fma_peak_fraction"] = benchmark::Counter(
         pixel_lights * flops / peak[target], benchmark::Counter::kIsRate);
   }

@@ -30,6 +30,7 @@ struct DrawLight {
   bool directional = false;
   float position[3] = {0, 0, 0};  // point: S; directional: L = −direction (unit)
   float position_lo[3] = {0, 0, 0};  // point: S − fl(S) (eye-relative S as a float pair)
+  double position_exact[3] = {0, 0, 0};  // point: S − eye in double (the accurate kernel)
   float ambient[3] = {0, 0, 0};
   float diffuse[3] = {0, 0, 0};
   float specular[3] = {0, 0, 0};

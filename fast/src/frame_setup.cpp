@@ -43,8 +43,10 @@ DrawLight draw_light(const model::Light& light, const model::Material& m, const 
   const Vec3 s = out.directional ? Vec3(-light.direction.normalized()) : Vec3(light.position - eye);
   store(out.position, s);
   if (!out.directional)  // the rounding error of S − eye, so that S − P stays accurate
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < 3; ++c) {
       out.position_lo[c] = static_cast<float>(s[c] - static_cast<double>(out.position[c]));
+      out.position_exact[c] = s[c];
+    }
   store(out.ambient, m.ambient.cwiseProduct(light.ambient));
   store(out.diffuse, m.diffuse.cwiseProduct(light.diffuse));
   store(out.specular, m.specular.cwiseProduct(light.specular));

@@ -61,6 +61,42 @@ HWY_INLINE V3<D> Select3(hn::Mask<D> m, const V3<D>& yes, const V3<D>& no) {
           hn::IfThenElse(m, yes.z, no.z)};
 }
 
+// Float lanes in double: a vector's lower and upper halves, each promoted to a vector of
+// doubles (exact), and back, each rounded once; the scalar target's one lane is its own half.
+#if HWY_TARGET == HWY_SCALAR
+inline constexpr int kHalves = 1;
+template <class D>
+using HalfOf = D;
+#else
+inline constexpr int kHalves = 2;
+template <class D>
+using HalfOf = hn::Half<D>;
+#endif
+template <class D>
+using DoubleOf = hn::Rebind<double, HalfOf<D>>;
+template <class D>
+using VDouble = hn::Vec<DoubleOf<D>>;
+
+template <class D>
+HWY_INLINE VDouble<D> PromoteHalf(VF<D> v, int half) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)half;
+  return hn::PromoteTo(DoubleOf<D>(), v);
+#else
+  const HalfOf<D> dh;
+  return hn::PromoteTo(DoubleOf<D>(), half == 0 ? hn::LowerHalf(dh, v) : hn::UpperHalf(dh, v));
+#endif
+}
+template <class D>
+HWY_INLINE VF<D> DemoteHalves(D d, const VDouble<D> (&x)[kHalves]) {
+#if HWY_TARGET == HWY_SCALAR
+  return hn::DemoteTo(d, x[0]);
+#else
+  const HalfOf<D> dh;
+  return hn::Combine(d, hn::DemoteTo(dh, x[1]), hn::DemoteTo(dh, x[0]));
+#endif
+}
+
 // The exact rounding error a·b − fl(a·b) of a product p = fl(a·b). With a fused
 // multiply-add it is one FMA; targets without one (SSSE3, SSE4, the scalar fallback:
 // HWY_NATIVE_FMA = 0, where MulAdd rounds twice) use Veltkamp's split into 12-bit halves and
@@ -244,14 +280,21 @@ HWY_INLINE ScaledVector<D> ScaleForCosine(D d, const V3<D>& a) {
   return {wa, hn::Sqrt(Dot<D>(wa, wa)), ma, s};
 }
 
-// a/|a| from its prepared form (Normalize<accurate>): each component divided by the correctly
-// rounded length, ≤ 2.5 ulp per component. The zero vector gives 0.
+// w/ℓ, w a vector of correctly rounded length ℓ: each component divided by ℓ. ℓ = 0 (the zero
+// vector) gives 0.
+template <class D>
+HWY_INLINE V3<D> UnitOf(D d, const V3<D>& w, VF<D> length) {
+  const auto nonzero = hn::Gt(length, hn::Zero(d));
+  return {hn::IfThenElseZero(nonzero, hn::Div(w.x, length)),
+          hn::IfThenElseZero(nonzero, hn::Div(w.y, length)),
+          hn::IfThenElseZero(nonzero, hn::Div(w.z, length))};
+}
+
+// a/|a| from its prepared form (Normalize<accurate>): ≤ 2.5 ulp per component (the scaled
+// vector's length is ≥ 1 unless a = 0). The zero vector gives 0.
 template <class D>
 HWY_INLINE V3<D> UnitOf(D d, const ScaledVector<D>& a) {
-  const auto nonzero = hn::Gt(a.max_abs, hn::Zero(d));
-  return {hn::IfThenElseZero(nonzero, hn::Div(a.w.x, a.length)),
-          hn::IfThenElseZero(nonzero, hn::Div(a.w.y, a.length)),
-          hn::IfThenElseZero(nonzero, hn::Div(a.w.z, a.length))};
+  return UnitOf(d, a.w, a.length);
 }
 
 // |a| from its prepared form: the scaled length times 1/s = 2^e (exact).
@@ -295,22 +338,111 @@ HWY_INLINE V3<D> NormalizeNonzero(D d, const V3<D>& v) {
 // scaled by a power of two (exact, as in Normalize), the dot product is DotCompensated, and
 // it is divided by the product of the correctly rounded lengths: ≤ 4 ulp of the cosine plus
 // 2·2⁻⁴⁸ for any finite a, b with normal largest components. A zero vector gives 0.
-// b may be given as an unevaluated sum b + b_lo (|b_lo| ≤ ulp(b), e.g. S − P as the rounded
-// difference and its error), its dot product then added: a cosine near 0 (grazing light)
-// keeps the accuracy of the pair, not of b rounded.
-// Both come prepared by ScaleForCosine (once per point for the normal; once per light for
-// S − P, whose unit vector and length use the same preparation).
+// Both come prepared by ScaleForCosine (once per point for the normal and the direction to
+// the eye; once per light for a directional light).
+// dot/(|a|·|b|) from the dot product and the two lengths, 0 where `nonzero` is false (either
+// vector zero): the cosine's last steps, CosineBetween's and the point lights' (ToPointLight).
 template <class D>
-HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const ScaledVector<D>& b,
-                               const V3<D>* b_lo = nullptr) {
-  const VF<D> zero = hn::Zero(d);
-  const VF<D> lengths = hn::Mul(a.length, b.length);
-  const auto nonzero = hn::And(hn::Gt(a.max_abs, zero), hn::Gt(b.max_abs, zero));
-  const VF<D> safe = hn::IfThenElse(nonzero, lengths, hn::Set(d, 1.0f));
-  VF<D> dot = DotCompensated<D>(a.w, b.w);
-  // a·(s·b_lo) = s·(a·b_lo) (s a power of two: exact, and so is its product in the FMA)
-  if (b_lo != nullptr) dot = hn::MulAdd(b.scale, Dot<D>(a.w, *b_lo), dot);
+HWY_INLINE VF<D> CosineFromDot(D d, VF<D> dot, VF<D> length_a, VF<D> length_b,
+                               hn::Mask<D> nonzero) {
+  const VF<D> safe = hn::IfThenElse(nonzero, hn::Mul(length_a, length_b), hn::Set(d, 1.0f));
   return hn::IfThenElseZero(nonzero, hn::Div(dot, safe));
+}
+template <class D>
+HWY_INLINE VF<D> CosineBetween(D d, const ScaledVector<D>& a, const ScaledVector<D>& b) {
+  const VF<D> zero = hn::Zero(d);
+  const auto nonzero = hn::And(hn::Gt(a.max_abs, zero), hn::Gt(b.max_abs, zero));
+  return CosineFromDot(d, DotCompensated<D>(a.w, b.w), a.length, b.length, nonzero);
+}
+
+// The shaded points in double for the vectors to point lights (ToPointLight), formed once
+// per vector of points: P = A + O, an anchor and an offset (floats, exact in double; their
+// sum rounded by at most 2⁻⁵³|P|), and the normal's prepared form a.w (ScaleForCosine), by
+// halves (kHalves).
+template <class D>
+struct PointsInDouble {
+  VDouble<D> p[kHalves][3], n[kHalves][3];
+};
+template <class D>
+HWY_INLINE PointsInDouble<D> ToDouble(const V3<D>& A, const V3<D>& O, const ScaledVector<D>& N) {
+  PointsInDouble<D> out;
+  const VF<D> a[3] = {A.x, A.y, A.z}, o[3] = {O.x, O.y, O.z}, n[3] = {N.w.x, N.w.y, N.w.z};
+  for (int h = 0; h < kHalves; ++h)
+    for (int k = 0; k < 3; ++k) {
+      out.p[h][k] = hn::Add(PromoteHalf<D>(a[k], h), PromoteHalf<D>(o[k], h));
+      out.n[h][k] = PromoteHalf<D>(n[k], h);
+    }
+  return out;
+}
+
+// The vector from the points to a point light S (eye-relative, in double) as the accurate
+// kernel's diffuse and Blinn terms need it. D = S − P is formed in double (each component
+// rounded by at most 2⁻⁵³(|Sᵢ| + |Pᵢ|)), and from it, in double, N·D and D·D (N the normal's
+// prepared form; three roundings of 2⁻⁵³ each). Each is then rounded once to float, times a
+// power of two s (exact) that is 1 where |D| lies in [2⁻⁴⁰, 2⁴⁰] (fl(D·D) in [2⁻⁸⁰, 2⁸⁰])
+// and elsewhere brings max|Dᵢ| into [1, 2), so that no float square formed from them over-
+// or underflows: w = fl(s·D) (0.5 ulp per component), length = fl(√fl(s²·D·D)) (|s·D| to
+// ≤ 0.75 ulp), dot = fl(s·N·D) (0.5 ulp plus 2⁻⁵¹|N||D|(1 + (|S| + |P|)/|D|)), and dist =
+// length/s (|D|, exact). The cosine dot/(|N|·length), |N| the prepared normal's rounded
+// length, is then within 4.5 ulp plus 2⁻⁵⁰(|S| + |P|)/|D| (absolute) of the exact cosine of
+// the same inputs: no cancellation as the light grazes the surface, and none in |D| as it
+// nearly touches it. A vector whose lanes are all in range does not form s, and gives a lane
+// in range the same bits as a vector that does (s = 1 there): a point's bits do not depend
+// on its vector's other lanes. D = 0 gives length 0 and dist 0; any finite S and P are in
+// the domain (a NaN gives NaN).
+template <class D>
+struct LightVector {
+  V3<D> w;
+  VF<D> length, dot, dist;
+};
+template <class D>
+HWY_INLINE LightVector<D> ToPointLight(D d, const PointsInDouble<D>& pts, const double* S) {
+  const DoubleOf<D> dd;
+  VDouble<D> Dd[kHalves][3], dot[kHalves], len2[kHalves];
+  auto dot3 = [](const VDouble<D>* a, const VDouble<D>* b) {
+    return hn::MulAdd(a[0], b[0], hn::MulAdd(a[1], b[1], hn::Mul(a[2], b[2])));
+  };
+  for (int h = 0; h < kHalves; ++h) {
+    for (int k = 0; k < 3; ++k) Dd[h][k] = hn::Sub(hn::Set(dd, S[k]), pts.p[h][k]);
+    dot[h] = dot3(pts.n[h], Dd[h]);
+    len2[h] = dot3(Dd[h], Dd[h]);
+  }
+  constexpr float kLo = 0x1p-80f, kHi = 0x1p80f;  // fl(D·D) in range
+  VF<D> len2f = DemoteHalves(d, len2);
+  const bool all_in_range =  // false for NaN
+      hn::AllTrue(d, hn::And(hn::Ge(len2f, hn::Set(d, kLo)), hn::Le(len2f, hn::Set(d, kHi))));
+  VDouble<D> inv_s[kHalves];
+  if (!all_in_range) {
+    const hn::RebindToUnsigned<decltype(dd)> du;
+    const VDouble<D> one = hn::Set(dd, 1.0);
+    for (int h = 0; h < kHalves; ++h) {
+      const VDouble<D> l2 = PromoteHalf<D>(len2f, h);  // the same test, lane for lane
+      const auto in_range = hn::And(hn::Ge(l2, hn::Set(dd, double{kLo})),
+                                    hn::Le(l2, hn::Set(dd, double{kHi})));
+      const VDouble<D> m =
+          hn::Max(hn::Abs(Dd[h][0]), hn::Max(hn::Abs(Dd[h][1]), hn::Abs(Dd[h][2])));
+      // 2^−e for 2^e ≤ m < 2^(e+1): m's exponent bits mirrored around the bias (m = 0: 2¹⁰²³)
+      const auto e = hn::And(hn::BitCast(du, m), hn::Set(du, 0x7FF0000000000000ull));
+      const auto inverse = hn::BitCast(dd, hn::Sub(hn::Set(du, 0x7FE0000000000000ull), e));
+      const VDouble<D> s = hn::IfThenElse(in_range, one, inverse);
+      for (int k = 0; k < 3; ++k) Dd[h][k] = hn::Mul(Dd[h][k], s);
+      dot[h] = dot3(pts.n[h], Dd[h]);
+      len2[h] = dot3(Dd[h], Dd[h]);
+      inv_s[h] = hn::Div(one, s);  // a power of two: exact (0 in float below its range)
+    }
+    len2f = DemoteHalves(d, len2);
+  }
+  auto component = [&](int k) {
+    VDouble<D> c[kHalves];
+    for (int h = 0; h < kHalves; ++h) c[h] = Dd[h][k];
+    return DemoteHalves(d, c);
+  };
+  LightVector<D> out;
+  out.w = {component(0), component(1), component(2)};
+  out.length = hn::Sqrt(len2f);
+  out.dot = DemoteHalves(d, dot);
+  out.dist = all_in_range ? out.length : hn::Mul(out.length, DemoteHalves(d, inv_s));
+  return out;
 }
 
 // Lambert's diffuse factor max(N·L, 0). Exact given N·L.
@@ -347,27 +479,17 @@ HWY_INLINE void PowBySquaring(V (&x)[M], std::uint32_t k) {
 // Of M vectors at once, in place (as PowOneMinusInFloatOfEach below).
 template <std::size_t M, class D>
 HWY_INLINE void PowOneMinusInDoubleOfEach(D d, VF<D> (&delta)[M], std::uint32_t k) {
-#if HWY_TARGET == HWY_SCALAR
-  const hn::Rebind<double, D> dd;
-  using VD = hn::Vec<decltype(dd)>;
-  VD x[M];
-  for (std::size_t i = 0; i < M; ++i) x[i] = hn::Sub(hn::Set(dd, 1.0), hn::PromoteTo(dd, delta[i]));
-  PowBySquaring(x, k);
-  for (std::size_t i = 0; i < M; ++i) delta[i] = hn::DemoteTo(d, x[i]);
-#else
-  const hn::Half<D> dh;
-  const hn::Rebind<double, decltype(dh)> dd;
-  using VD = hn::Vec<decltype(dd)>;
-  const VD one = hn::Set(dd, 1.0);
-  VD x[2 * M];
-  for (std::size_t i = 0; i < M; ++i) {
-    x[2 * i] = hn::Sub(one, hn::PromoteTo(dd, hn::LowerHalf(dh, delta[i])));
-    x[2 * i + 1] = hn::Sub(one, hn::PromoteTo(dd, hn::UpperHalf(dh, delta[i])));
-  }
-  PowBySquaring(x, k);
+  const VDouble<D> one = hn::Set(DoubleOf<D>(), 1.0);
+  VDouble<D> x[kHalves * M];
   for (std::size_t i = 0; i < M; ++i)
-    delta[i] = hn::Combine(d, hn::DemoteTo(dh, x[2 * i + 1]), hn::DemoteTo(dh, x[2 * i]));
-#endif
+    for (int h = 0; h < kHalves; ++h)
+      x[kHalves * i + h] = hn::Sub(one, PromoteHalf<D>(delta[i], h));
+  PowBySquaring(x, k);
+  for (std::size_t i = 0; i < M; ++i) {
+    VDouble<D> halves[kHalves];
+    for (int h = 0; h < kHalves; ++h) halves[h] = x[kHalves * i + h];
+    delta[i] = DemoteHalves(d, halves);
+  }
 }
 
 // (1 − δ)ᵏ in float (the fast mode): x = 1 − δ rounded (≤ u relative: exact for δ ≥ ½, else

@@ -17,7 +17,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -198,58 +197,19 @@ inline constexpr bool kPowered = kSpec == SpecKind::phong || kSpec == SpecKind::
 // further 5%).
 inline constexpr std::size_t kLightGroup = 4;
 
-// The accurate kernel's first part of S − P per light, fl(S) − A and its rounding error
-// (TwoSum), depends on the anchor A alone, which the points of one triangle share: for a
-// vector whose lanes hold one anchor (the same bits in every lane) it is formed once per
-// anchor and light in one-lane vectors, by the same operations as in the lanes (the same
-// bits), and read from here while the anchor stays; other vectors form it lane by lane
-// (measured, scene (a) with 8 lights: 97.7% of the vectors hold one anchor, ~31 vectors per
-// anchor; the accurate frame 12.5 → 11.6 ms). The grouped kernels only: with fewer lights,
-// and in the fast mode (three subtractions a light), it measured no faster (1 light: 2%
-// slower). Draws with more lights than the cache holds form it lane by lane.
-inline constexpr std::size_t kAnchorCacheLights = 16;
-struct AnchorCache {
-  bool valid = false;
-  std::uint32_t anchor[3] = {0, 0, 0};  // A's bits
-  float hi[kAnchorCacheLights][3], err[kAnchorCacheLights][3];  // fl(S) − A, its error
-};
-
-// Whether the lanes of A hold one anchor, bit for bit; if so the cache holds its differences
-// (formed now if A changed).
+// A light's direction as the accurate kernel's specular terms take it: w, a positive multiple
+// of S − P (or of a directional light's L), and its correctly rounded length |w|.
 template <class D>
-HWY_INLINE bool UniformAnchor(D, const DrawParams& p, const float* const* in, std::size_t i,
-                              const V3<D>& A, AnchorCache& cache) {
-  const hn::RebindToUnsigned<D> du;
-  std::uint32_t bits[3];
-  for (int k = 0; k < 3; ++k) std::memcpy(&bits[k], in[k] + i, sizeof(float));
-  const auto same = hn::And(hn::Eq(hn::BitCast(du, A.x), hn::Set(du, bits[0])),
-                            hn::And(hn::Eq(hn::BitCast(du, A.y), hn::Set(du, bits[1])),
-                                    hn::Eq(hn::BitCast(du, A.z), hn::Set(du, bits[2]))));
-  if (!hn::AllTrue(du, same)) return false;
-  if (cache.valid && bits[0] == cache.anchor[0] && bits[1] == cache.anchor[1] &&
-      bits[2] == cache.anchor[2])
-    return true;
-  const hn::CappedTag<float, 1> d1;
-  for (std::size_t j = 0; j < p.lights.size(); ++j) {
-    const DrawLight& light = p.lights[j];
-    if (light.directional) continue;
-    for (int k = 0; k < 3; ++k) {
-      const auto S = hn::Set(d1, light.position[k]);
-      const auto a = hn::Set(d1, in[k][i]);
-      const auto hi = hn::Sub(S, a);
-      cache.hi[j][k] = hn::GetLane(hi);
-      cache.err[j][k] = hn::GetLane(TwoSumError<decltype(d1)>(S, hn::Neg(a), hi));
-    }
-  }
-  cache.valid = true;
-  for (int k = 0; k < 3; ++k) cache.anchor[k] = bits[k];
-  return true;
-}
+struct LightDirection {
+  V3<D> w;
+  VF<D> length;
+};
 
 // Shades n points (n a multiple of the vector length): in = {Ax, Ay, Az, Nx, Ny, Nz, Ox, Oy,
 // Oz} (eye-relative world space, N not necessarily unit), the point being P = A + O: an
-// anchor A and a small offset O, so that S − P = (S − A) − O keeps its relative accuracy
-// when the light S (or the eye) is near P. in[6..8] null means O = 0. out = {R, G, B}.
+// anchor A and a small offset O, so that S − P (the fast mode's (S − A) − O, the accurate
+// mode's S − (A + O) in double) and eye − P keep their relative accuracy when the light or
+// the eye is near P. in[6..8] null means O = 0. out = {R, G, B}.
 // kGrouped: the lights shaded in groups (ShadePoints decides: never for Blinn with n = 0, and
 // in the fast mode only for an exponent squared in float), else one by one.
 template <SpecKind kSpec, bool kLocalViewer, bool kEnvironment, bool kAccurate, bool kGeneric,
@@ -260,12 +220,8 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
   const D d;
   const std::size_t N = hn::Lanes(d);
   const VF<D> zero = hn::Zero(d);
-  constexpr bool kCachesAnchors = kAccurate && kGrouped;  // AnchorCache
-  AnchorCache cache;
-  const bool cached = kCachesAnchors && p.lights.size() <= kAnchorCacheLights;
   for (std::size_t i = 0; i < n; i += N) {
     const V3<D> A = {hn::LoadU(d, in[0] + i), hn::LoadU(d, in[1] + i), hn::LoadU(d, in[2] + i)};
-    const bool uniform = cached && UniformAnchor(d, p, in, i, A, cache);
     const V3<D> O = in[6] == nullptr ? V3<D>{zero, zero, zero}
                                      : V3<D>{hn::LoadU(d, in[6] + i), hn::LoadU(d, in[7] + i),
                                              hn::LoadU(d, in[8] + i)};
@@ -307,55 +263,44 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
     }
     V3<D> I = {hn::Set(d, p.base[0]), hn::Set(d, p.base[1]), hn::Set(d, p.base[2])};
     // The accurate kernel needs no unit L for the diffuse term or Blinn (which takes the half
-    // vector unnormalised): its cosine and |S − P| come from S − P prepared once (Ls).
+    // vector unnormalised): its cosine and |S − P| come from S − P formed once (Lw).
     constexpr bool kUnitL = !kAccurate || kGeneric ||
                             (kSpec != SpecKind::none && kSpec != SpecKind::blinn);
+    // Accurate: the points in double for S − P (ToPointLight), once per vector of points.
+    PointsInDouble<D> Pd;
+    if constexpr (kAccurate) Pd = ToDouble(A, O, Ns);
     // One light up to its specular factor: the attenuation, the ambient and diffuse terms,
-    // N·L, and L or S − P (prepared) as the specular needs them.
-    // Ls: accurate, S − P (or the direction) prepared for its cosine.
-    auto light_terms = [&](std::size_t index, V3<D>& L, ScaledVector<D>& Ls, VF<D>& att,
+    // N·L, and L or S − P as the specular needs them.
+    // Lw: accurate, a positive multiple of S − P (or of the direction) and its length.
+    auto light_terms = [&](std::size_t index, V3<D>& L, LightDirection<D>& Lw, VF<D>& att,
                            VF<D>& NoL, V3<D>& term) SHADEPROOF_INLINE_LAMBDA {
       const DrawLight& light = p.lights[index];
-      V3<D> to_light_lo = {zero, zero, zero};
       att = hn::Set(d, 1.0f);
       if (light.directional) {
         L = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
              hn::Set(d, light.position[2])};
-        if constexpr (kAccurate) Ls = ScaleForCosine(d, L);
-      } else {
-        const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
-                         hn::Set(d, light.position[2])};
-        VF<D> dist;
-        const V3<D> S_lo = {hn::Set(d, light.position_lo[0]), hn::Set(d, light.position_lo[1]),
-                            hn::Set(d, light.position_lo[2])};
         if constexpr (kAccurate) {
-          // S − P = (fl(S) − A) + ((S − fl(S)) − O), the first difference split exactly into
-          // its rounded value and error (TwoSum): a pair that keeps N·(S − P) accurate when
-          // the light grazes the surface, and |S − P| when the light nearly touches it. The
-          // sum is then renormalised (TwoSum again) so that |low part| ≤ ½ ulp of the high.
-          // Prepared once for its cosine, its length and (where needed) its unit vector.
-          V3<D> D_hi, D_err;
-          if (kCachesAnchors && uniform) {  // one anchor in every lane: from the cache
-            const float* hi = cache.hi[index];
-            const float* err = cache.err[index];
-            D_hi = {hn::Set(d, hi[0]), hn::Set(d, hi[1]), hn::Set(d, hi[2])};
-            D_err = {hn::Set(d, err[0]), hn::Set(d, err[1]), hn::Set(d, err[2])};
-          } else {
-            D_hi = Sub3<D>(S, A);
-            const V3<D> NegA = Neg3<D>(A);
-            D_err = {TwoSumError<D>(S.x, NegA.x, D_hi.x), TwoSumError<D>(S.y, NegA.y, D_hi.y),
-                     TwoSumError<D>(S.z, NegA.z, D_hi.z)};
-          }
-          const V3<D> rest = Add3<D>(Sub3<D>(S_lo, O), D_err);
-          const V3<D> to_light = Add3<D>(D_hi, rest);
-          to_light_lo = {TwoSumError<D>(D_hi.x, rest.x, to_light.x),
-                         TwoSumError<D>(D_hi.y, rest.y, to_light.y),
-                         TwoSumError<D>(D_hi.z, rest.z, to_light.z)};
-          Ls = ScaleForCosine(d, to_light);
-          dist = LengthOf(d, Ls);
-          if constexpr (kUnitL) L = UnitOf(d, Ls);
+          const ScaledVector<D> Ls = ScaleForCosine(d, L);
+          Lw = {Ls.w, Ls.length};
+          NoL = CosineBetween(d, Ns, Ls);
+        }
+      } else {
+        VF<D> dist;
+        if constexpr (kAccurate) {
+          // S − P in double: N·(S − P) stays accurate when the light grazes the surface, and
+          // |S − P| when the light nearly touches it.
+          const LightVector<D> v = ToPointLight(d, Pd, light.position_exact);
+          Lw = {v.w, v.length};
+          dist = v.dist;
+          const auto nonzero = hn::And(hn::Gt(Ns.max_abs, zero), hn::Gt(v.length, zero));
+          NoL = CosineFromDot(d, v.dot, Ns.length, v.length, nonzero);
+          if constexpr (kUnitL) L = UnitOf(d, v.w, v.length);
         } else {
           // (fl(S) − A) + ((S − fl(S)) − O), rounded: the fast cosines use L alone.
+          const V3<D> S = {hn::Set(d, light.position[0]), hn::Set(d, light.position[1]),
+                           hn::Set(d, light.position[2])};
+          const V3<D> S_lo = {hn::Set(d, light.position_lo[0]), hn::Set(d, light.position_lo[1]),
+                              hn::Set(d, light.position_lo[2])};
           L = Normalize<false>(d, Add3<D>(Sub3<D>(S, A), Sub3<D>(S_lo, O)), &dist);
         }
         if (kGeneric || light.attenuated) {
@@ -366,8 +311,7 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
             att = Attenuation<kAccurate>(d, dist, light.k0, light.k2, light.k1, light.att_max);
         }
       }
-      if constexpr (kAccurate) NoL = CosineBetween(d, Ns, Ls, &to_light_lo);
-      else NoL = Dot<D>(Nrm, L);
+      if constexpr (!kAccurate) NoL = Dot<D>(Nrm, L);
       const VF<D> diffuse = SHADEPROOF_FAULT(kNdotLUnclamped) ? NoL : Lambert(d, NoL);
       term = {hn::MulAdd(hn::Set(d, light.diffuse[0]), diffuse, hn::Set(d, light.ambient[0])),
               hn::MulAdd(hn::Set(d, light.diffuse[1]), diffuse, hn::Set(d, light.ambient[1])),
@@ -407,7 +351,7 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
         // terms (fast: 8 lights, Blinn −12%, Phong −6%; accurate 9–12% slower so, its longer
         // light terms then held across the loop).
         auto specular_part = [&](std::size_t j, const V3<D>& L,
-                                 const ScaledVector<D>& Ls) SHADEPROOF_INLINE_LAMBDA {
+                                 const LightDirection<D>& Lw) SHADEPROOF_INLINE_LAMBDA {
           s[j] = {zero, zero, zero};
           if constexpr (kGeneric) {
             s[j] = SpecularAnyModel<kAccurate>(d, p, Nrm, L, V, NoL[j], NoV);
@@ -418,8 +362,8 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
             if constexpr (kUnitL)  // fast: L + V
               W = Add3<D>(L, V);
             else  // accurate: |S − P|·V + (S − P), scaled
-              W = {hn::MulAdd(Ls.length, V.x, Ls.w.x), hn::MulAdd(Ls.length, V.y, Ls.w.y),
-                   hn::MulAdd(Ls.length, V.z, Ls.w.z)};
+              W = {hn::MulAdd(Lw.length, V.x, Lw.w.x), hn::MulAdd(Lw.length, V.y, Lw.w.y),
+                   hn::MulAdd(Lw.length, V.z, Lw.w.z)};
             delta[j] = BlinnDeltaOfHalfMultiple<kAccurate>(d, Nrm, W, &NoH[j]);
           } else if constexpr (kSpec != SpecKind::none) {
             s[j] = Specular<kSpec, kAccurate>(d, p, Nrm, L, V, NoL[j], NoV);
@@ -428,16 +372,16 @@ HWY_NOINLINE void ShadePointsOf(const DrawParams& p, std::size_t n, const float*
         if constexpr (kAccurate) {
           for (std::size_t j = 0; j < G; ++j) {
             V3<D> L;
-            ScaledVector<D> Ls;
-            light_terms(done + j, L, Ls, att[j], NoL[j], term[j]);
-            specular_part(j, L, Ls);
+            LightDirection<D> Lw;
+            light_terms(done + j, L, Lw, att[j], NoL[j], term[j]);
+            specular_part(j, L, Lw);
           }
         } else {
           V3<D> L[G];
-          ScaledVector<D> Ls;  // not formed in the fast mode
+          LightDirection<D> Lw;  // not formed in the fast mode
           for (std::size_t j = 0; j < G; ++j)
-            light_terms(done + j, L[j], Ls, att[j], NoL[j], term[j]);
-          for (std::size_t j = 0; j < G; ++j) specular_part(j, L[j], Ls);
+            light_terms(done + j, L[j], Lw, att[j], NoL[j], term[j]);
+          for (std::size_t j = 0; j < G; ++j) specular_part(j, L[j], Lw);
         }
         if constexpr (!kGeneric && kPowered<kSpec>) {
           if constexpr (!kAccurate && kGrouped)  // the grouped fast n: squared in float
