@@ -83,8 +83,9 @@ Runner setup(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--shard", o.shard, "Run slice I of N (I/N, 1 ≤ I ≤ N) of the suite");
   command->add_option("--require", args->require,
-                      "Backends that must be in this build (reference, fast, cmd, povray, "
-                      "mesa): exit 3 otherwise");
+                      "Backends that must be in this build and able to run (reference, fast, "
+                      "cmd, povray, mesa; cmd: every --backend program can be started): exit 3 "
+                      "otherwise, before anything is rendered");
   command->add_option("--threads", o.threads, "Worker threads, 0 = all cores")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

@@ -36,6 +36,16 @@ RunOptions options_for(const fs::path& suite, const fs::path& out) {
   return o;
 }
 
+// Parses junit.xml with Python's xml.etree (its root as r) and runs `check` on it, which
+// exits 0 when the file is as expected.
+void expect_junit(const fs::path& junit, const std::string& check) {
+  const std::string script =
+      "import sys, xml.etree.ElementTree as E\nr = E.parse(sys.argv[1]).getroot()\n" + check;
+  const auto r = run_command({testing::python3(), "-c", script, junit.string()}, 60);
+  EXPECT_TRUE(r.started) << r.error;
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text << '\n' << read_text_file(junit.string());
+}
+
 class HarnessRun : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -87,6 +97,69 @@ TEST_F(HarnessRun, BadInputAndMissingRequiredBackend) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));  // refused before rendering
 }
 
+// A renderer no gated pair names still fails the run when it does not render (here: it
+// cannot be started), and says so in report.md and junit.xml; --require cmd refuses the run
+// before rendering when a program given with --backend cannot be started, or none is given.
+TEST_F(HarnessRun, AFailedRenderFailsTheRunEvenWhenNoPairNamesIt) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("1e-6"));
+  RunOptions o = options_for(suite, dir_ / "out");
+  EXPECT_EQ(run_suite(o), model::kExitOk);  // the two gated renderers alone pass
+  o.commands.push_back("broken=cmd:/nonexistent/renderer {scene} {out}");
+  EXPECT_EQ(run_suite(o), model::kExitFail);
+  const Summary s = read_summary((dir_ / "out" / "summary.json").string());
+  EXPECT_EQ(s.totals.failed, 0);  // no pair failed: the scenes did
+  ASSERT_EQ(s.scenes.size(), 3u);
+  for (const SceneRecord& scene : s.scenes) {
+    EXPECT_EQ(scene.verdict, Verdict::fail) << scene.name;
+    ASSERT_EQ(unpaired_failures(scene).size(), 1u) << scene.name;
+    EXPECT_EQ(unpaired_failures(scene)[0]->configuration, "cmd-broken");
+  }
+  const std::string md = read_text_file((dir_ / "out" / "report.md").string());
+  EXPECT_NE(md.find("**gate FAILED**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| alpha_flat | render cmd-broken |"), std::string::npos) << md;
+  EXPECT_NE(md.find("/nonexistent/renderer"), std::string::npos) << md;
+  expect_junit(dir_ / "out" / "junit.xml",
+               "cases = [c for c in r.findall('./testsuite/testcase')"
+               " if c.get('name') == 'render cmd-broken']\n"
+               "ok = len(cases) == 3 and all(c.find('failure') is not None for c in cases)\n"
+               "sys.exit(0 if ok and r.get('failures') == '3' and r.get('tests') == '6' else 1)\n");
+
+  o.require = {"cmd"};
+  o.out_dir = (dir_ / "refused").string();
+  try {
+    run_suite(o);
+    ADD_FAILURE() << "--require cmd ran with a program that cannot start";
+  } catch (const model::BackendUnavailable& e) {
+    EXPECT_NE(std::string(e.what()).find("cmd-broken"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/renderer: no such file"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "refused" / "summary.json"));  // refused before rendering
+  o.commands.clear();
+  EXPECT_THROW(run_suite(o), model::BackendUnavailable);  // cmd required, none given
+  EXPECT_FALSE(fs::exists(dir_ / "refused" / "summary.json"));
+  o = options_for(suite, dir_ / "started");
+  o.require = {"cmd"};
+  EXPECT_EQ(run_suite(o), model::kExitOk);  // every program starts
+}
+
+TEST(HarnessCommandLookup, ProgramStartableFollowsPath) {
+  std::string why;
+  EXPECT_TRUE(program_startable("sh", &why)) << why;
+  EXPECT_TRUE(program_startable("/bin/sh", &why)) << why;
+  EXPECT_FALSE(program_startable("/nonexistent/renderer", &why));
+  EXPECT_NE(why.find("no such file"), std::string::npos) << why;
+  const auto dir = testing::make_temp_dir("lookup");
+  write_text_file((dir / "plain").string(), "#!/bin/sh\n");  // not executable
+  EXPECT_FALSE(program_startable((dir / "plain").string(), &why));
+  EXPECT_NE(why.find("not executable"), std::string::npos) << why;
+  fs::remove_all(dir);
+  EXPECT_FALSE(program_startable("/tmp", &why));
+  EXPECT_NE(why.find("not a regular file"), std::string::npos) << why;
+  EXPECT_FALSE(program_startable("shadeproof-no-such-program", &why));
+  EXPECT_NE(why.find("not found in PATH"), std::string::npos) << why;
+}
+
 // Every src= and href= of report.html that is not an anchor names a file that exists.
 TEST_F(HarnessRun, ReportHtmlLinksExistAndNameEveryScene) {
   const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("0"));
@@ -122,16 +195,11 @@ TEST_F(HarnessRun, ReportHtmlLinksExistAndNameEveryScene) {
 TEST_F(HarnessRun, JunitIsWellFormedWithOneCasePerPair) {
   const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("0"));
   run_suite(options_for(suite, dir_ / "out"));
-  const std::string check =
-      "import sys, xml.etree.ElementTree as E\n"
-      "r = E.parse(sys.argv[1]).getroot()\n"
-      "cases = r.findall('./testsuite/testcase')\n"
-      "f = sum(1 for c in cases if c.find('failure') is not None)\n"
-      "s = sum(1 for c in cases if c.find('skipped') is not None)\n"
-      "sys.exit(0 if (len(cases), f, s) == (3, 2, 1) and r.get('failures') == '2' else 1)\n";
-  const auto r = run_command({testing::python3(), "-c", check, (dir_ / "out" / "junit.xml").string()}, 60);
-  EXPECT_TRUE(r.started) << r.error;
-  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  expect_junit(dir_ / "out" / "junit.xml",
+               "cases = r.findall('./testsuite/testcase')\n"
+               "f = sum(1 for c in cases if c.find('failure') is not None)\n"
+               "s = sum(1 for c in cases if c.find('skipped') is not None)\n"
+               "sys.exit(0 if (len(cases), f, s) == (3, 2, 1) and r.get('failures') == '2' else 1)\n");
 }
 
 // Timings and the shard bookkeeping differ between runs; nothing else may.

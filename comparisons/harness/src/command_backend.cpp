@@ -99,6 +99,34 @@ std::vector<std::string> substitute(const std::vector<std::string>& words,
   return result;
 }
 
+bool program_startable(const std::string& program, std::string* why) {
+  namespace fs = std::filesystem;
+  auto usable = [&](const fs::path& path, bool explain) {
+    std::error_code error;
+    const bool regular = fs::is_regular_file(path, error);
+    if (regular && access(path.c_str(), X_OK) == 0) return true;
+    if (explain && why) {
+      *why = path.string() + ": " +
+             (!fs::exists(path, error) ? "no such file"
+              : !regular               ? "not a regular file"
+                                       : "not executable");
+    }
+    return false;
+  };
+  if (program.find('/') != std::string::npos) return usable(program, true);
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/local/bin:/usr/bin:/bin";
+  for (std::size_t begin = 0; begin <= dirs.size();) {
+    std::size_t end = dirs.find(':', begin);
+    if (end == std::string::npos) end = dirs.size();
+    const std::string dir = dirs.substr(begin, end - begin);
+    if (usable(fs::path(dir.empty() ? "." : dir) / program, false)) return true;
+    begin = end + 1;
+  }
+  if (why) *why = program + ": not found in PATH (or not executable there)";
+  return false;
+}
+
 CommandResult run_command(const std::vector<std::string>& argv, double time_limit_seconds) {
   CommandResult result;
   char stderr_path[] = "/tmp/shadeproof-cmd-stderr-XXXXXX";

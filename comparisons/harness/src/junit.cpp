@@ -32,20 +32,37 @@ double seconds_of(const SceneRecord& scene, const std::string& configuration) {
 std::string junit_xml(const Summary& summary) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out << "<testsuites name=\"shadeproof\" tests=\"" << summary.totals.pairs << "\" failures=\""
-      << summary.totals.failed << "\" skipped=\"" << summary.totals.skipped << "\">\n";
+  // Besides the pairs: a case per scene that failed to load and per unpaired failed render.
+  std::size_t all_tests = 0, all_failures = 0;
   for (const SceneRecord& scene : summary.scenes) {
-    int failures = scene.error.empty() ? 0 : 1, skipped = 0;
+    const std::size_t extra = (scene.error.empty() ? 0 : 1) + unpaired_failures(scene).size();
+    all_tests += scene.pairs.size() + extra;
+    all_failures += extra;
+  }
+  all_failures += static_cast<std::size_t>(summary.totals.failed);
+  out << "<testsuites name=\"shadeproof\" tests=\"" << all_tests << "\" failures=\""
+      << all_failures << "\" skipped=\"" << summary.totals.skipped << "\">\n";
+  for (const SceneRecord& scene : summary.scenes) {
+    const std::vector<const RenderRecord*> failed_renders = unpaired_failures(scene);
+    std::size_t failures = (scene.error.empty() ? 0 : 1) + failed_renders.size(), skipped = 0;
     for (const PairRecord& p : scene.pairs) {
       failures += p.verdict == Verdict::fail;
       skipped += p.verdict == Verdict::skipped;
     }
-    const std::size_t tests = scene.pairs.size() + (scene.error.empty() ? 0 : 1);
+    const std::size_t tests =
+        scene.pairs.size() + (scene.error.empty() ? 0 : 1) + failed_renders.size();
     out << "  <testsuite name=\"" << xml_escape(scene.name) << "\" tests=\"" << tests
         << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\">\n";
     if (!scene.error.empty()) {
       out << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\"load\">\n"
           << "      <failure message=\"" << xml_escape(scene.error) << "\"/>\n"
+          << "    </testcase>\n";
+    }
+    for (const RenderRecord* r : failed_renders) {
+      out << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\"render "
+          << xml_escape(r->configuration) << "\">\n"
+          << "      <failure message=\""
+          << xml_escape(r->configuration + " failed to render: " + r->reason) << "\"/>\n"
           << "    </testcase>\n";
     }
     for (const PairRecord& p : scene.pairs) {

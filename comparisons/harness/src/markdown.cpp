@@ -105,6 +105,15 @@ std::string markdown_report(const Summary& s) {
       if (listed++ < kMaxListed) rows << "| " << cell(scene.name) << " | load | – | – | – | " << cell(scene.error) << " |\n";
       else ++unlisted;
     }
+    for (const RenderRecord* r : unpaired_failures(scene)) {
+      if (listed++ < kMaxListed) {
+        rows << "| " << cell(scene.name) << " | render " << cell(r->configuration)
+             << " | – | – | – | " << cell(r->configuration + " failed to render: " + r->reason)
+             << " |\n";
+      } else {
+        ++unlisted;
+      }
+    }
     for (const PairRecord& p : scene.pairs) {
       if (p.verdict != Verdict::fail) continue;
       if (listed++ >= kMaxListed) {

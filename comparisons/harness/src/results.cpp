@@ -37,11 +37,25 @@ Verdict worse(Verdict a, Verdict b) {
   return rank(a) >= rank(b) ? a : b;
 }
 
+std::vector<const RenderRecord*> unpaired_failures(const SceneRecord& scene) {
+  std::vector<const RenderRecord*> out;
+  for (const RenderRecord& r : scene.renders) {
+    if (r.status != RenderStatus::failed) continue;
+    bool named = false;
+    for (const PairRecord& p : scene.pairs)
+      named = named || p.a == r.configuration || p.b == r.configuration ||
+              p.thresholds.floor == r.configuration;
+    if (!named) out.push_back(&r);
+  }
+  return out;
+}
+
 void tally(Summary& summary) {
   Totals totals;
   for (SceneRecord& scene : summary.scenes) {
     ++totals.scenes;
-    scene.verdict = scene.error.empty() ? Verdict::skipped : Verdict::fail;
+    scene.verdict = scene.error.empty() && unpaired_failures(scene).empty() ? Verdict::skipped
+                                                                            : Verdict::fail;
     for (const PairRecord& pair : scene.pairs) {
       ++totals.pairs;
       switch (pair.verdict) {
@@ -55,7 +69,8 @@ void tally(Summary& summary) {
   }
   summary.totals = totals;
   bool failed = totals.failed > 0;
-  for (const SceneRecord& scene : summary.scenes) failed = failed || !scene.error.empty();
+  for (const SceneRecord& scene : summary.scenes)
+    failed = failed || !scene.error.empty() || !unpaired_failures(scene).empty();
   summary.exit_code = failed ? model::kExitFail : model::kExitOk;
 }
 

@@ -3,6 +3,7 @@
 #include "shadeproof/harness/runner.hpp"
 
 #include "shadeproof/harness/backends.hpp"
+#include "shadeproof/harness/command_backend.hpp"
 #include "shadeproof/harness/configuration.hpp"
 #include "shadeproof/harness/gate.hpp"
 #include "shadeproof/harness/pair_compare.hpp"
@@ -25,7 +26,8 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kBackendNames = {"reference", "fast", "cmd", "povray", "mesa"};
 
-void check_required(const std::vector<std::string>& required, const RunOptions& options) {
+void check_required(const std::vector<std::string>& required, const RunOptions& options,
+                    const std::vector<Configuration>& configurations) {
   for (const std::string& name : required) {
     if (std::find(kBackendNames.begin(), kBackendNames.end(), name) == kBackendNames.end()) {
       throw model::InputError("--require", name,
@@ -37,6 +39,21 @@ void check_required(const std::vector<std::string>& required, const RunOptions& 
     std::string why;
     if (name == "povray" && !povray_available(options.povray_executable, &why)) {
       throw model::BackendUnavailable("povray is required (--require) but unavailable: " + why);
+    }
+    if (name == "cmd") {  // every program given with --backend can be started
+      bool any = false;
+      for (const Configuration& c : configurations) {
+        if (c.backend != BackendKind::command) continue;
+        any = true;
+        if (!program_startable(split_command(c.command).front(), &why)) {
+          throw model::BackendUnavailable(c.name + " is required (--require cmd) but cannot be "
+                                          "started: " + why);
+        }
+      }
+      if (!any) {
+        throw model::BackendUnavailable(
+            "cmd is required (--require) but no --backend 'cmd:PROGRAM …' was given");
+      }
     }
   }
 }
@@ -274,7 +291,7 @@ int run_suite(const RunOptions& options) {
   // reference-raycast last: whether it is rendered depends on POV-Ray's render of the scene.
   std::stable_partition(configurations.begin(), configurations.end(),
                         [](const Configuration& c) { return c.name != "reference-raycast"; });
-  check_required(options.require, options);
+  check_required(options.require, options, configurations);
   Shard shard;
   if (!options.shard.empty()) shard = parse_shard(options.shard);
   if (options.repeat < 1) throw model::InputError("--repeat", std::to_string(options.repeat), "must be ≥ 1");

@@ -17,6 +17,11 @@ std::vector<std::string> split_command(const std::string& command);
 std::vector<std::string> substitute(const std::vector<std::string>& words,
                                     const std::string& scene, const std::string& out);
 
+// Whether `program` can be started as run_command starts it: a name with a '/' is that file,
+// any other is looked up in PATH; it must be a regular file this process may execute.
+// False with the reason in *why (the path and the problem) otherwise.
+bool program_startable(const std::string& program, std::string* why);
+
 struct CommandResult {
   bool started = false;     // false: the program could not be started (`error` says why)
   bool timed_out = false;   // killed (with its process group) at the time limit

@@ -93,8 +93,13 @@ const char* verdict_name(Verdict verdict);
 const char* status_name(RenderStatus status);
 Verdict worse(Verdict a, Verdict b);  // fail > warn > pass > skipped
 
+// The scene's renders that failed (a crash, a bad exit code, no image) and that no gated pair
+// names (a pair naming one already fails with it): each fails its scene, so that a renderer
+// that does not run is never part of a passed gate.
+std::vector<const RenderRecord*> unpaired_failures(const SceneRecord& scene);
+
 // Recomputes every scene verdict, the totals and the exit code (1 when any pair or scene
-// failed) from the pair verdicts.
+// failed) from the pair verdicts, the load errors and the unpaired failed renders.
 void tally(Summary& summary);
 
 }  // namespace shadeproof::harness
