@@ -53,6 +53,11 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   const model::PngEncoding encoding =
       args.png_encoding == "srgb" ? model::PngEncoding::kSrgb : model::PngEncoding::kLinear;
 
+  for (const auto& [option, path] : {std::pair{"--json", &args.json}, std::pair{"-o", &args.diff},
+                                     std::pair{"--heatmap", &args.heatmap},
+                                     std::pair{"--mask", &args.mask}}) {
+    if (!path->empty()) check_output_file(option, *path, {args.a, args.b});
+  }
   const model::Image a = compare::read_image(args.a, encoding);
   const model::Image b = compare::read_image(args.b, encoding);
   compare::require_same_size(a, args.a, b, args.b);
@@ -93,15 +98,6 @@ const CLI::Validator kThreshold(
       return {};
     },
     "THRESHOLD");
-
-// A count: a whole number ≥ 0 (an unsigned option would silently wrap -1 around).
-const CLI::Validator kCount(
-    [](std::string& text) -> std::string {
-      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-        return "must be a whole number >= 0, got '" + text + "'";
-      return {};
-    },
-    "COUNT");
 
 Runner setup(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();

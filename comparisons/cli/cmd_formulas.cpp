@@ -45,10 +45,6 @@ int check_contracts(const formulas_report::Options& options) {
 }
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
-  if (path.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(path.parent_path(), ec);
-  }
   std::ofstream f(path, std::ios::binary);
   f << text;
   if (!f) throw model::IoError(path.string() + ": cannot write");
@@ -58,10 +54,25 @@ int run(const FormulasArgs& args) {
   formulas_report::Options options = args.options;
   options.timing = !args.no_timing;
   const std::vector<std::string> known = formulas_report::formula_names();
-  for (const std::string& name : options.only)
-    if (std::find(known.begin(), known.end(), name) == known.end())
-      throw model::InputError("--only", name, "no such formula");
+  for (const std::string& name : options.only) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw model::InputError("--only", name, "no such formula (the formulas: " + names + ")");
+    }
+  }
   if (args.contracts) return check_contracts(options);
+  // Where the results go is checked before the measurements run.
+  if (!args.json.empty()) check_output_file("--json", args.json);
+  if (!args.out.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(args.out, error);
+    if (error || !std::filesystem::is_directory(args.out)) {
+      throw model::InputError("--out", args.out,
+                              "cannot create the directory: " +
+                                  (error ? error.message() : std::string("not a directory")));
+    }
+  }
   const formulas_report::Report report = formulas_report::run(options);
   const std::string json = formulas_report::to_json(report).dump(1) + "\n";
   if (!args.json.empty()) write_file(args.json, json);
@@ -88,7 +99,8 @@ Runner setup(CLI::App& app) {
   command->add_option("--out", args->out, "Write formulas.md and formulas.json into this directory");
   command->add_option("--samples", args->options.samples, "Points per input set")
       ->check(CLI::Range(1, 1000000));
-  command->add_option("--seed", args->options.seed, "Seed of every input set's stream");
+  command->add_option("--seed", args->options.seed, "Seed of every input set's stream")
+      ->check(kCount);
   command->add_option("--only", args->options.only, "Only these formulas (by name)");
   command->add_flag("--no-timing", args->no_timing, "Skip the ns/eval column (fully deterministic output)");
   command->add_flag("--contracts", args->contracts,

@@ -203,6 +203,8 @@ int run_render(const RenderArgs& args, CLI::App& command) {
     return model::kExitBadInput;
   }
 
+  check_output_file("-o", args.output, {args.scene_path}, ".exr");
+
   model::LoadOptions load_options;
   load_options.max_pixels = args.max_pixels;
   model::LoadStats stats;
@@ -300,7 +302,7 @@ Runner setup(CLI::App& app) {
   command->add_option("--povray", args->povray, "povray: the POV-Ray executable")
       ->capture_default_str();
   command->add_option("--timeout", args->timeout, "povray: seconds before it is killed")
-      ->check(CLI::PositiveNumber)
+      ->check(kSeconds)
       ->capture_default_str();
   command->add_option("--threads", args->threads, "Worker threads, 0 = all cores")
       ->check(CLI::Range(0, 1024))
@@ -308,6 +310,7 @@ Runner setup(CLI::App& app) {
   command
       ->add_option("--max-pixels", args->max_pixels,
                    "Refuse scenes with more pixels than this (width × height)")
+      ->check(kCount)
       ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "Print only errors");
   return [args, command] { return run_render(*args, *command); };

@@ -1,5 +1,12 @@
 #include "command.hpp"
 
+#include "shadeproof/model/errors.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <utility>
 
@@ -20,6 +27,50 @@ std::multimap<int, RegisteredCommand>& registry() {
 bool register_command(const std::string& name, int order, Setup setup) {
   registry().emplace(order, RegisteredCommand{name, std::move(setup)});
   return true;
+}
+
+const CLI::Validator kCount(
+    [](std::string& text) -> std::string {
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        return "must be a whole number >= 0, got '" + text + "'";
+      return {};
+    },
+    "COUNT");
+
+const CLI::Validator kSeconds(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(value > 0) || !std::isfinite(value))
+        return "must be a number of seconds > 0, got '" + text + "'";
+      return {};
+    },
+    "SECONDS");
+
+void check_output_file(const std::string& option, const std::string& path,
+                       const std::vector<std::string>& inputs, const std::string& extension) {
+  namespace fs = std::filesystem;
+  auto refuse = [&](const std::string& problem) { throw model::InputError(option, path, problem); };
+  if (path.empty()) refuse("empty path");
+  std::error_code error;
+  const fs::path file(path);
+  if (fs::is_directory(file, error)) refuse("is a directory (expected a file name)");
+  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, error)) {
+    refuse(fs::exists(parent, error) ? parent.string() + " is not a directory"
+                                     : "directory " + parent.string() + " does not exist");
+  }
+  for (const std::string& input : inputs) {
+    if (fs::exists(file, error) && fs::equivalent(file, input, error)) {
+      refuse("is the input " + input + " (it would be overwritten)");
+    }
+  }
+  if (!extension.empty()) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != extension) refuse("expected a " + extension + " file name (the image is OpenEXR)");
+  }
 }
 
 }  // namespace shadeproof::cli

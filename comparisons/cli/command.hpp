@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace shadeproof::cli {
 
@@ -19,5 +20,18 @@ using Setup = std::function<Runner(CLI::App& app)>;
 // `order` sorts the commands in --help. Returns true, for use as a static initialiser:
 //   const bool registered = shadeproof::cli::register_command("render", 10, setup);
 bool register_command(const std::string& name, int order, Setup setup);
+
+// A count option's check: a whole number ≥ 0 (an unsigned option would silently wrap −1).
+extern const CLI::Validator kCount;
+// A duration's check: a number of seconds > 0.
+extern const CLI::Validator kSeconds;
+
+// Refuses, before any work is done, an output file that cannot be written where it is named:
+// an empty path, an existing directory, a file in a directory that does not exist, one of
+// `inputs` (the same file under any name), or, when `extension` is given (".exr"), a name
+// without it (any case). Throws model::InputError(option, path, problem).
+void check_output_file(const std::string& option, const std::string& path,
+                       const std::vector<std::string>& inputs = {},
+                       const std::string& extension = {});
 
 }  // namespace shadeproof::cli

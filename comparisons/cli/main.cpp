@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <new>
@@ -29,7 +30,8 @@ const char* kDescription =
     "Renders scenes with a high-precision reference, a fast SIMD rasterizer and external\n"
     "renderers, and measures how far each is from the truth.\n\n"
     "Exit codes: 0 ok, 1 a comparison or gate failed, 2 bad usage or input,\n"
-    "3 a required backend is unavailable, 4 the scene is not expressible by the backend.";
+    "3 a required backend is unavailable, 4 the scene is not expressible by the backend,\n"
+    "70 an internal error (a defect of shadeproof: please report it with the command).";
 
 }  // namespace
 
@@ -45,6 +47,22 @@ int main(int argc, char** argv) {
     cli::Runner runner = command.setup(app);
     const auto subcommands = app.get_subcommands({});
     if (subcommands.size() == before + 1) runners.emplace_back(subcommands.back(), runner);
+  }
+
+  // A first word that is no option and no subcommand: named, with the subcommands (CLI11
+  // would say only that a subcommand is required, or print the help for "WORD --help").
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const auto& [subcommand, runner] : runners) {
+      known = known || subcommand->check_name(argv[1]);
+      names += (names.empty() ? "" : ", ") + subcommand->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: unknown subcommand '" << argv[1] << "' (the subcommands: " << names
+                << "; see shadeproof --help)\n";
+      return model::kExitBadInput;
+    }
   }
 
   try {
@@ -70,6 +88,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << '\n';
     return model::kExitBadInput;
   } catch (const model::IoError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return model::kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {  // names the path and the problem
     std::cerr << "error: " << e.what() << '\n';
     return model::kExitBadInput;
   } catch (const model::NotExpressible& e) {

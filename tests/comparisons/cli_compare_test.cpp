@@ -99,6 +99,24 @@ TEST_F(CliCompare, BadInputExitsTwoNamingTheFile) {
   EXPECT_EQ(shadeproof_compare(a).exit_code, 2);
 }
 
+// Every output option refuses to overwrite an input or to write into a missing directory,
+// before reading the images; the inputs stay as they were.
+TEST_F(CliCompare, OutputsThatWouldOverwriteAnInputOrHaveNoDirectoryAreRefused) {
+  const auto size_before = fs::file_size(b);
+  for (const char* option : {"-o", "--json", "--heatmap", "--mask"}) {
+    for (const std::string& target : {b, (dir / "none" / "out").string()}) {
+      const CliRun run = shadeproof_compare(a + " " + b + " " + option + " " + target);
+      EXPECT_EQ(run.exit_code, 2) << option << " " << target << ": " << run.output;
+      EXPECT_NE(run.output.find(std::string("error: ") + option + ": " + target), std::string::npos)
+          << run.output;
+      EXPECT_EQ(run.output.find("Comparing"), std::string::npos) << run.output;
+    }
+  }
+  EXPECT_EQ(fs::file_size(b), size_before);
+  EXPECT_NO_THROW(model::read_exr(b));
+  EXPECT_FALSE(fs::exists(dir / "none"));
+}
+
 TEST_F(CliCompare, WritesJsonDiffHeatmapAndMask) {
   const std::string json = (dir / "r.json").string(), diff = (dir / "d.exr").string();
   const std::string heat = (dir / "h.png").string(), mask = (dir / "m.png").string();

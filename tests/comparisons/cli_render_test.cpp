@@ -75,6 +75,64 @@ TEST(CliRender, UsageErrorsExitTwo) {
   EXPECT_EQ(shadeproof_render("/nonexistent/scene.json -o /tmp/x.exr").exit_code, 2);
 }
 
+// An output that cannot be written where it is named is refused before the scene is
+// rendered, naming -o, the path and the problem; the scene itself is never overwritten.
+TEST(CliRender, UnwritableOutputIsRefusedBeforeRendering) {
+  const fs::path dir = fresh_dir("output");
+  const fs::path scene = dir / "scene.json";
+  fs::copy_file(kRoot / "comparisons/scenes/flat_cube.json", scene);
+  const std::string before = [&] {
+    std::ifstream f(scene);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  }();
+  const struct {
+    std::string output, problem;
+  } cases[] = {
+      {scene.string(), "is the input"},
+      {(dir / "." / "scene.json").string(), "is the input"},
+      {(dir / "image.png").string(), "expected a .exr file name"},
+      {(dir / "nodir" / "x.exr").string(), "does not exist"},
+      {(scene / "x.exr").string(), "is not a directory"},
+      {dir.string(), "is a directory"},
+      {"", "empty path"},
+  };
+  for (const auto& c : cases) {
+    const CliRun run = shadeproof_render("--backend fast " + quoted(scene) + " -o " + quoted(fs::path(c.output)));
+    EXPECT_EQ(run.exit_code, 2) << c.output << ":\n" << run.output;
+    EXPECT_NE(run.output.find("error: -o: " + c.output), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(c.problem), std::string::npos) << c.output << ": " << run.output;
+    EXPECT_EQ(run.output.find("fast: "), std::string::npos) << "rendered first: " << run.output;
+  }
+  std::ifstream f(scene);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), before);
+  // The same name in upper case is an EXR name.
+  EXPECT_EQ(shadeproof_render("--backend fast -q " + quoted(scene) + " -o " + quoted(dir / "A.EXR"))
+                .exit_code,
+            0);
+}
+
+// Unknown subcommands are named; numbers out of their domain are refused with the option.
+TEST(CliRender, UnknownSubcommandsAndOutOfDomainNumbers) {
+  for (const char* word : {"bogus", "convergence --help"}) {
+    const CliRun run = shadeproof::test::run_shadeproof(word, "");
+    EXPECT_EQ(run.exit_code, 2) << word << ": " << run.output;
+    EXPECT_NE(run.output.find("unknown subcommand '" + std::string(word).substr(0, std::string(word).find(' '))),
+              std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("render, compare, run"), std::string::npos) << run.output;
+  }
+  const std::string scene = quoted(kRoot / "comparisons/scenes/flat_cube.json");
+  for (const std::string& option :
+       {std::string("--max-pixels -1"), std::string("--backend povray --timeout 0"),
+        std::string("--backend povray --timeout -1"), std::string("--backend povray --timeout inf")}) {
+    const CliRun run = shadeproof_render(option + " " + scene + " -o /tmp/x.exr");
+    EXPECT_EQ(run.exit_code, 2) << option << ": " << run.output;
+    const std::string name = option.substr(option.rfind("--"), option.rfind(' ') - option.rfind("--"));
+    EXPECT_NE(run.output.find(name + ": must be"), std::string::npos) << option << ": " << run.output;
+    EXPECT_LT(run.output.size(), 200u) << run.output;
+  }
+}
+
 TEST(CliRender, ReferenceWritesEveryChannelAndMetadata) {
   const fs::path dir = fresh_dir("reference");
   const fs::path out = dir / "flat_cube.exr";

@@ -128,5 +128,24 @@ TEST(FormulasCli, ReducedRunCoversTheSpecification) {
   fs::remove_all(out_dir(), ec);
 }
 
+// Refusals before any measurement: an unknown formula is named with the known ones; a --json
+// file in a missing directory and a negative seed are refused.
+TEST(FormulasCli, BadOptionsAreRefusedBeforeMeasuring) {
+  const test::CliRun unknown = test::run_shadeproof("formulas", "--only reflect_view");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("--only: reflect_view: no such formula"), std::string::npos)
+      << unknown.output;
+  EXPECT_NE(unknown.output.find("reflect, refract_cos_t"), std::string::npos) << unknown.output;
+  const fs::path missing = out_dir() / "none" / "x.json";
+  const test::CliRun json = test::run_shadeproof("formulas", "--samples 2 --json '" + missing.string() + "'");
+  EXPECT_EQ(json.exit_code, 2) << json.output;
+  EXPECT_NE(json.output.find("--json: " + missing.string()), std::string::npos) << json.output;
+  EXPECT_NE(json.output.find("does not exist"), std::string::npos) << json.output;
+  EXPECT_FALSE(fs::exists(missing.parent_path()));
+  const test::CliRun seed = test::run_shadeproof("formulas", "--seed -5");
+  EXPECT_EQ(seed.exit_code, 2) << seed.output;
+  EXPECT_NE(seed.output.find("--seed: must be a whole number"), std::string::npos) << seed.output;
+}
+
 }  // namespace
 }  // namespace shadeproof

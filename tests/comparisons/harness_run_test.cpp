@@ -241,6 +241,17 @@ TEST_F(HarnessRun, MergedShardsEqualTheWholeRun) {
   EXPECT_THROW(merge_reports({(dir_ / "s1").string(), (dir_ / "s1").string()},
                              (dir_ / "twice").string(), false),
                model::InputError);
+  // An --out that is a file (or under one) is an I/O error naming it, not an internal one.
+  write_text_file((dir_ / "a_file").string(), "x");
+  for (const fs::path& out : {dir_ / "a_file", dir_ / "a_file" / "merged"}) {
+    try {
+      merge_reports({(dir_ / "s1").string(), (dir_ / "s2").string()}, out.string(), false);
+      ADD_FAILURE() << "merged into " << out;
+    } catch (const model::IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(out.string() + ": cannot create"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 // The plot comes from matplotlib or not at all: without a working interpreter the report

@@ -1,5 +1,6 @@
 // Errors of the input layer. Hot loops never throw; loaders and I/O throw these, and the CLI
-// turns them into one line on stderr and an exit code (docs/cli.md).
+// turns them into one line on stderr and an exit code (README.md's exit codes,
+// comparisons/cli/main.cpp).
 #pragma once
 
 #include <stdexcept>
