@@ -175,8 +175,17 @@ TEST(Coverage, IdsAreComparedOnlyWhenBothImagesHaveThem) {
   const model::Image b = flat_image(3, 3, 0.5f, 0.5f, 0.5f, 0);  // e.g. from a PNG
   const compare::Comparison c = compare::compare_images(a, b, Thresholds{});
   EXPECT_FALSE(c.coverage.ids_compared);
+  EXPECT_EQ(c.coverage.ids_not_compared_because,
+            "B has no primitive ids (no covered pixel with a non-zero id)");
   EXPECT_EQ(c.coverage.id_differs, 0u);
   EXPECT_EQ(c.verdict, Verdict::kPass);
+  EXPECT_EQ(compare::compare_images(b, a, Thresholds{}).coverage.ids_not_compared_because.rfind(
+                "A has no", 0),
+            0u);
+  EXPECT_EQ(compare::compare_images(b, b, Thresholds{}).coverage.ids_not_compared_because.rfind(
+                "neither image has", 0),
+            0u);
+  EXPECT_TRUE(compare::compare_images(a, a, Thresholds{}).coverage.ids_not_compared_because.empty());
 }
 
 TEST(Coverage, SizeMismatchNamesBothFiles) {

@@ -48,7 +48,13 @@ void require_same_size(const model::Image& a, const std::string& path_a, const m
 
 CoverageDifference compare_coverage(const model::Image& a, const model::Image& b) {
   CoverageDifference result;
-  result.ids_compared = has_ids(a) && has_ids(b);
+  const bool a_ids = has_ids(a), b_ids = has_ids(b);
+  result.ids_compared = a_ids && b_ids;
+  if (!result.ids_compared) {
+    result.ids_not_compared_because =
+        std::string(!a_ids && !b_ids ? "neither image has" : !a_ids ? "A has no" : "B has no") +
+        " primitive ids (no covered pixel with a non-zero id)";
+  }
   const std::size_t n = a.pixel_count();
   result.mask.assign(n, PixelClass::kNeither);
   result.is_edge.assign(n, 0);

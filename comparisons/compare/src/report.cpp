@@ -104,6 +104,7 @@ nlohmann::json to_json(const Comparison& comparison, const std::string& path_a,
         {"channels", channels}}},
       {"coverage",
        {{"ids_compared", coverage.ids_compared},
+        {"ids_not_compared_because", coverage.ids_not_compared_because},
         {"both", coverage.both},
         {"neither", coverage.neither},
         {"only_a", coverage.only_a},
@@ -162,7 +163,7 @@ void print_summary(std::ostream& out, const Comparison& comparison, const std::s
   out << "  Coverage: " << coverage.only_a << " pixels in A only, " << coverage.only_b
       << " in B only, "
       << (coverage.ids_compared ? std::to_string(coverage.id_differs) + " with different ids"
-                                : std::string("ids not compared"))
+                                : "ids not compared: " + coverage.ids_not_compared_because)
       << "; " << coverage.edge << " of the " << coverage.differing() << " at edges\n";
   for (const std::string& reason : comparison.reasons) out << "  " << reason << '\n';
   out << verdict_name(comparison.verdict) << '\n';

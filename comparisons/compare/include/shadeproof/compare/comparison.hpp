@@ -52,6 +52,8 @@ enum class PixelClass : std::uint8_t {
 
 struct CoverageDifference {
   bool ids_compared = false;
+  // Why not, when not: "A has no primitive ids (no covered pixel with a non-zero id)", …
+  std::string ids_not_compared_because;
   std::uint64_t both = 0, neither = 0, only_a = 0, only_b = 0, id_differs = 0;
   // Differing pixels (only_a, only_b, id_differs) with a 4-neighbour whose coverage or id
   // differs from theirs in A or in B: silhouette and shared-edge pixels, where raster rules
