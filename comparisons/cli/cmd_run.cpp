@@ -92,8 +92,8 @@ Runner setup(CLI::App& app) {
   command->add_option("--povray", o.povray_executable,
                       "The POV-Ray 3.7 executable (looked up on PATH unless it has a '/')")
       ->capture_default_str();
-  command->add_option("--time-limit", o.command_time_limit,
-                      "cmd and povray backends: seconds per render")
+  command->add_option("--time-limit,--timeout", o.command_time_limit,
+                      "cmd and povray backends: seconds per render (--timeout as in render)")
       ->check(CLI::Range(0.001, 1e6))
       ->capture_default_str();
   command->add_flag("--keep-images", o.keep_images, "Keep every EXR in OUT/scenes/<scene>/");

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace shadeproof::fast::detail {
 namespace {
@@ -194,9 +195,12 @@ void prepare_frame(const model::Scene& scene, Mode mode, Frame& f,
       throw model::NotExpressible(scene.path + ": /objects/" + std::to_string(i) +
                                   ": the fast rasterizer cannot draw an analytic sphere");
   for (const model::Material& m : scene.materials)
-    if (m.texture.kind != model::TextureKind::none)
-      throw model::NotExpressible(scene.path + ": material '" + m.name +
-                                  "': the fast rasterizer has no checker texture");
+    if (m.texture.kind != model::TextureKind::none) {
+      std::string token;  // the name as a JSON pointer token (RFC 6901: ~ → ~0, / → ~1)
+      for (const char c : m.name) token += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+      throw model::NotExpressible(scene.path + ": /materials/" + token + "/texture: material '" +
+                                  m.name + "': the fast rasterizer has no checker texture");
+    }
   const auto& cam = scene.camera;
   f.width = cam.width;
   f.height = cam.height;

@@ -131,6 +131,12 @@ TEST(CliRender, UnknownSubcommandsAndOutOfDomainNumbers) {
     EXPECT_NE(run.output.find(name + ": must be"), std::string::npos) << option << ": " << run.output;
     EXPECT_LT(run.output.size(), 200u) << run.output;
   }
+  // run takes render's --timeout for its --time-limit (the range check speaks of the option).
+  const CliRun run = shadeproof::test::run_shadeproof("run", "--timeout 0 --out /tmp/never");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("--time-limit"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("not expected"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists("/tmp/never"));
 }
 
 TEST(CliRender, ReferenceWritesEveryChannelAndMetadata) {
@@ -182,7 +188,8 @@ TEST(CliRender, FastRefusesACheckerTextureWithExitFour) {
   const CliRun fast = shadeproof_render("--backend fast " + quoted(scene) + " -o " +
                                         quoted(dir / "f.exr"));
   EXPECT_EQ(fast.exit_code, 4) << fast.output;
-  EXPECT_NE(fast.output.find("material 'floor'"), std::string::npos) << fast.output;
+  EXPECT_NE(fast.output.find("/materials/floor/texture: material 'floor'"), std::string::npos)
+      << fast.output;
   EXPECT_NE(fast.output.find("checker texture"), std::string::npos) << fast.output;
   EXPECT_FALSE(fs::exists(dir / "f.exr"));
   // The reference draws it.
