@@ -18,6 +18,7 @@ struct ReportArgs {
   std::vector<std::string> merge;
   std::string out;
   bool no_plot = false;
+  bool quiet = false;
 };
 
 Runner setup(CLI::App& app) {
@@ -31,7 +32,12 @@ Runner setup(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   command->add_option("--out", args->out, "Output directory of the merged report")->required();
   command->add_flag("--no-plot", args->no_plot, "Skip the error-versus-time plots");
-  return [args] { return harness::merge_reports(args->merge, args->out, !args->no_plot); };
+  command->add_flag("-q,--quiet", args->quiet, "No summary line on stderr");
+  return [args] {
+    const int code = harness::merge_reports(args->merge, args->out, !args->no_plot);
+    if (!args->quiet) print_outcome(code, args->out);
+    return code;
+  };
 }
 
 #else

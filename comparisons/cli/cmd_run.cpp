@@ -3,9 +3,12 @@
 
 #include "shadeproof/model/errors.hpp"
 #if SHADEPROOF_HAVE_HARNESS
+#include "shadeproof/harness/reports.hpp"
 #include "shadeproof/harness/runner.hpp"
+#include "shadeproof/harness/summary_json.hpp"
 #endif
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -26,6 +29,18 @@ std::vector<std::string> split_list(const std::string& list) {
   return tokens;
 }
 
+}  // namespace
+
+void print_outcome(int code, const std::string& out_dir) {
+  const harness::Summary summary =
+      harness::read_summary((std::filesystem::path(out_dir) / "summary.json").string());
+  std::cerr << (code == model::kExitOk ? "gate passed: " : "gate FAILED: ")
+            << harness::totals_line(summary) << "; reports in " << out_dir
+            << "/ (report.html, report.md, summary.json, junit.xml)\n";
+}
+
+namespace {
+
 struct RunArgs {
   harness::RunOptions options;
   std::string backends = "reference,fast";
@@ -42,10 +57,7 @@ int run(RunArgs& args) {
   args.options.progress = !args.quiet;
   args.options.plot = !args.no_plot;
   const int code = harness::run_suite(args.options);
-  if (!args.quiet) {
-    std::cerr << (code == model::kExitOk ? "gate passed" : "gate FAILED") << "; reports in "
-              << args.options.out_dir << "/ (report.html, report.md, summary.json, junit.xml)\n";
-  }
+  if (!args.quiet) print_outcome(code, args.options.out_dir);
   return code;
 }
 

@@ -21,6 +21,10 @@ using Setup = std::function<Runner(CLI::App& app)>;
 //   const bool registered = shadeproof::cli::register_command("render", 10, setup);
 bool register_command(const std::string& name, int order, Setup setup);
 
+// `run` and `report`: "gate passed: " or "gate FAILED: " and the totals of OUT/summary.json
+// (harness::totals_line), and where the reports are, on stderr.
+void print_outcome(int code, const std::string& out_dir);
+
 // A count option's check: a whole number ≥ 0 (an unsigned option would silently wrap −1).
 extern const CLI::Validator kCount;
 // A duration's check: a number of seconds > 0.

@@ -3,10 +3,12 @@
 #if __has_include("shadeproof/harness/runner.hpp")
 #include "shadeproof/harness/runner.hpp"
 
+#include "cli_test_support.hpp"
 #include "harness/harness_test_util.hpp"
 #include "shadeproof/harness/command_backend.hpp"
 #include "shadeproof/harness/merge.hpp"
 #include "shadeproof/harness/pair_compare.hpp"
+#include "shadeproof/harness/reports.hpp"
 #include "shadeproof/harness/summary_json.hpp"
 #include "shadeproof/model/errors.hpp"
 
@@ -141,6 +143,37 @@ TEST_F(HarnessRun, AFailedRenderFailsTheRunEvenWhenNoPairNamesIt) {
   o = options_for(suite, dir_ / "started");
   o.require = {"cmd"};
   EXPECT_EQ(run_suite(o), model::kExitOk);  // every program starts
+}
+
+// `shadeproof run` and `report --merge` end with the verdict and the totals on stderr,
+// skipped pairs counted apart from passed ones.
+TEST_F(HarnessRun, TheCommandLineEndsWithTheTotals) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("1e-6"));
+  const RunOptions o = options_for(suite, dir_ / "out");
+  auto quote = [](const std::string& text) { return "'" + text + "'"; };
+  std::string arguments = "--suite " + quote(o.suite_dir) + " --out " + quote(o.out_dir) +
+                          " --backends truth --no-plot";
+  for (const std::string& c : o.commands) arguments += " --backend " + quote(c);
+  const test::CliRun run = test::run_shadeproof("run", arguments);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const std::string totals =
+      "3 scenes, 3 gated pairs: 2 passed, 0 warned, 0 failed, 1 skipped (skipped pairs are not "
+      "passes)";
+  EXPECT_NE(run.output.find("gate passed: " + totals + "; reports in " + o.out_dir),
+            std::string::npos)
+      << run.output;
+  const test::CliRun merged = test::run_shadeproof(
+      "report", "--merge " + quote(o.out_dir) + " --out " + quote((dir_ / "merged").string()) +
+                    " --no-plot");
+  EXPECT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_NE(merged.output.find("gate passed: " + totals), std::string::npos) << merged.output;
+  const test::CliRun broken = test::run_shadeproof(
+      "run", arguments + " --backend 'broken=cmd:/nonexistent/renderer {scene} {out}' -q");
+  EXPECT_EQ(broken.exit_code, 1) << broken.output;
+  EXPECT_EQ(broken.output.find("gate"), std::string::npos) << "-q: " << broken.output;
+  const Summary s = read_summary((dir_ / "out" / "summary.json").string());
+  EXPECT_NE(totals_line(s).find("; 3 scenes failed by a render no pair names"), std::string::npos)
+      << totals_line(s);
 }
 
 TEST(HarnessCommandLookup, ProgramStartableFollowsPath) {

@@ -85,13 +85,26 @@ std::string ratio_table(const Summary& s) {
 
 }  // namespace
 
-std::string markdown_report(const Summary& s) {
-  std::ostringstream out;
+std::string totals_line(const Summary& s) {
   const auto& t = s.totals;
-  out << "## shadeproof: " << (s.exit_code == 0 ? "gate passed" : "**gate FAILED**") << "\n\n";
+  std::ostringstream out;
   out << t.scenes << " scenes, " << t.pairs << " gated pairs: " << t.passed << " passed, "
       << t.warned << " warned, " << t.failed << " failed, " << t.skipped
-      << " skipped (skipped pairs are not passes).";
+      << " skipped (skipped pairs are not passes)";
+  int load = 0, render = 0;
+  for (const SceneRecord& scene : s.scenes) {
+    load += !scene.error.empty();
+    render += !unpaired_failures(scene).empty();
+  }
+  if (load > 0) out << "; " << load << " scenes failed to load";
+  if (render > 0) out << "; " << render << " scenes failed by a render no pair names";
+  return out.str();
+}
+
+std::string markdown_report(const Summary& s) {
+  std::ostringstream out;
+  out << "## shadeproof: " << (s.exit_code == 0 ? "gate passed" : "**gate FAILED**") << "\n\n";
+  out << totals_line(s) << ".";
   if (!s.shard.empty()) out << " Shard " << s.shard << ".";
   if (!s.merged_from.empty()) out << " Merged from " << s.merged_from.size() << " shards.";
   out << " Truth: the reference at " << s.truth_bits << " bits.\n\n";
