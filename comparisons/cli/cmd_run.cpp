@@ -96,8 +96,8 @@ Runner setup(CLI::App& app) {
   command->add_option("--shard", o.shard, "Run slice I of N (I/N, 1 ≤ I ≤ N) of the suite");
   command->add_option("--require", args->require,
                       "Backends that must be in this build and able to run (reference, fast, "
-                      "cmd, povray, mesa; cmd: every --backend program can be started): exit 3 "
-                      "otherwise, before anything is rendered");
+                      "cmd, povray; mesa is in no build yet; cmd: every --backend program can "
+                      "be started): exit 3 otherwise, before anything is rendered");
   command->add_option("--threads", o.threads, "Worker threads, 0 = all cores")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

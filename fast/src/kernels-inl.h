@@ -1,5 +1,5 @@
 // The fast path's formulas, one lecture term per function, on whole Highway vectors of
-// float32 lanes. kAccurate selects the stable formulation of DESIGN.md ("accurate" mode);
+// float32 lanes. kAccurate selects the stable formulations (fast/README.md, Modes: "accurate");
 // otherwise the cheaper one ("fast" mode). Each contract gives the domain and the bound in
 // ulp per result lane that the formula tests (fast/test_hooks.hpp) hold it to; "ulp" is of
 // the exact result of the same float inputs.

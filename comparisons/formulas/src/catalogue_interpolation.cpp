@@ -191,7 +191,10 @@ const std::vector<NoHook>& no_hook_reasons() {
       {"refract_cos_t", "not a function of its own: RefractView (kernels-inl.h) forms √k inside T_v"},
       {"ambient", "formed in double at frame set-up (frame_setup.cpp) and rounded once: no float32 formula"},
       {"lambert", "max(N·L, 0) is exact given N·L; N·L itself is measured inside the shading hooks"},
-      {"blinn_halfway", "not a function of its own: Normalize(L + V) inside Specular (shade-inl.h)"},
+      {"blinn_halfway",
+       "not a function of its own: inside the Blinn term (BlinnDeltaOfHalfMultiple, shade-inl.h) "
+       "the fast mode normalises W = L + V and the accurate mode never forms H (it takes "
+       "W = |S − P|·V + (S − P) unnormalised: its length cancels)"},
       {"sphere_normal", "the fast rasterizer draws no analytic sphere (prepare_frame: NotExpressible)"},
       {"gouraud_scanline", "the fast path interpolates with plane equations (barycentrics), never the scanline formula"},
   };

@@ -2,7 +2,7 @@
 // reference evaluated with MPFR at 256 bits (itself checked against 512 bits), on seeded
 // random input sets and on the named stiff and extreme cases of the catalogue.
 //
-// Errors are ULP distances between float32 values (docs/conventions.md, DESIGN.md): the
+// Errors are ULP distances between float32 values (docs/conventions.md): the
 // variant's result (a double result rounded once to float) against the 256-bit reference
 // rounded once to float. Bits of error = log2(1 + ulps). Everything but the timing columns
 // is a function of the options alone.
