@@ -26,7 +26,7 @@ Runner setup(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "report",
       "Merge the outputs of `shadeproof run --shard I/N` into one report (report.html, "
-      "report.md, summary.json, junit.xml). Exit 1 when any merged gate failed.");
+      "report.md, errors.md, summary.json, junit.xml). Exit 1 when any merged gate failed.");
   command->add_option("--merge", args->merge, "Shard output directories")
       ->required()
       ->check(CLI::ExistingDirectory);

@@ -36,7 +36,7 @@ void print_outcome(int code, const std::string& out_dir) {
       harness::read_summary((std::filesystem::path(out_dir) / "summary.json").string());
   std::cerr << (code == model::kExitOk ? "gate passed: " : "gate FAILED: ")
             << harness::totals_line(summary) << "; reports in " << out_dir
-            << "/ (report.html, report.md, summary.json, junit.xml)\n";
+            << "/ (report.html, report.md, errors.md, summary.json, junit.xml)\n";
 }
 
 namespace {
@@ -69,7 +69,7 @@ Runner setup(CLI::App& app) {
       "run",
       "Render a suite with every backend and configuration, compare each with the truth "
       "and the pairs its gate file lists, time them, and write report.html, report.md, "
-      "summary.json and junit.xml (docs/harness.md). Exit 1 when any gate fails.");
+      "errors.md, summary.json and junit.xml (docs/harness.md). Exit 1 when any gate fails.");
   auto& o = args->options;
   command->add_option("--suite", o.suite_dir, "Suite directory: scenes *.json and gate.json")
       ->capture_default_str();

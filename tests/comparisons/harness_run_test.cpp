@@ -6,6 +6,7 @@
 #include "cli_test_support.hpp"
 #include "harness/harness_test_util.hpp"
 #include "shadeproof/harness/command_backend.hpp"
+#include "shadeproof/harness/io_util.hpp"
 #include "shadeproof/harness/merge.hpp"
 #include "shadeproof/harness/pair_compare.hpp"
 #include "shadeproof/harness/reports.hpp"
@@ -191,6 +192,35 @@ TEST(HarnessCommandLookup, ProgramStartableFollowsPath) {
   EXPECT_NE(why.find("not a regular file"), std::string::npos) << why;
   EXPECT_FALSE(program_startable("shadeproof-no-such-program", &why));
   EXPECT_NE(why.find("not found in PATH"), std::string::npos) << why;
+}
+
+// errors.md: a row per scene and configuration with the figures of summary.json, and each
+// configuration's worst over the suite.
+TEST_F(HarnessRun, ErrorsReportHasARowPerRenderWithItsFigures) {
+  const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("1e-6"));
+  ASSERT_EQ(run_suite(options_for(suite, dir_ / "out")), model::kExitOk);
+  const Summary s = read_summary((dir_ / "out" / "summary.json").string());
+  const std::string md = read_text_file((dir_ / "out" / "errors.md").string());
+  int rows = 0;
+  for (const SceneRecord& scene : s.scenes) {
+    EXPECT_NE(md.find("\n### " + scene.name + "\n"), std::string::npos) << scene.name;
+    for (const RenderRecord& r : scene.renders) {
+      std::string row = "| " + r.configuration + " | " + status_name(r.status) + " | ";
+      if (r.status == RenderStatus::rendered) {
+        row += format_short(r.timing.median) + " | ";
+        if (r.error) row += format_short(r.error->at("max_abs")) + " | " +
+                            format_short(r.error->at("max_ulp")) + " |";
+      }
+      EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+      ++rows;
+    }
+  }
+  EXPECT_EQ(rows, 3 * 3);  // truth, cmd-half, cmd-near on each scene
+  // cmd-near is 0.50000006 where the truth is 0.5 or more: its worst is a few ulps, not 0.
+  const std::regex worst(R"(\| cmd-near \| 2 \| 1 \| 0 \| [^|]+ \| ([^ |]+) \| (alpha_flat|beta_phong) \|)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(md, m, worst)) << md;
+  EXPECT_GT(std::stod(m[1]), 0.0);
 }
 
 // Every src= and href= of report.html that is not an anchor names a file that exists.

@@ -83,7 +83,96 @@ std::string ratio_table(const Summary& s) {
   return out.str() + "\n";
 }
 
+// Rows of configuration, status, time and error against the truth for one scene's renders.
+void renders_rows(std::ostringstream& out, const SceneRecord& scene, bool with_scene) {
+  for (const RenderRecord& r : scene.renders) {
+    if (with_scene) out << "| " << cell(scene.name) << " ";
+    out << "| " << cell(r.configuration) << " | " << status_name(r.status) << " | ";
+    if (r.status == RenderStatus::rendered) out << format_short(r.timing.median);
+    else out << "–";
+    out << " | ";
+    if (r.error) {
+      const Metrics& m = *r.error;
+      double differs = 0;
+      for (const char* k : {"coverage_only_a", "coverage_only_b", "coverage_id_differs"})
+        differs += m.count(k) ? m.at(k) : 0.0;
+      out << metric(m, "max_abs") << " | " << metric(m, "max_ulp") << " | " << metric(m, "rmse")
+          << " | " << format_short(differs);
+    } else {
+      out << (r.configuration == "truth" ? "(the truth) | | |" : "– | – | – | –");
+    }
+    out << " | " << cell(r.status == RenderStatus::rendered ? "" : r.reason.substr(0, 120))
+        << " |\n";
+  }
+}
+
 }  // namespace
+
+std::string errors_report(const Summary& s) {
+  std::ostringstream out;
+  out << "# Error against the truth and run time\n\n"
+      << "Suite " << s.suite << ", truth: the reference at " << s.truth_bits << " bits. "
+      << "Per configuration and scene: the render's median wall-clock time (seconds, scene "
+         "loading excluded, on the machine that ran it), and its error against the truth over "
+         "the pixels both cover: the largest absolute difference, the largest distance in "
+         "float32 ulps, the RMSE, and the pixels whose coverage or primitive differs.\n\n";
+  auto header = [](bool with_scene) {
+    return std::string(with_scene ? "| scene " : "") +
+           "| configuration | status | median s | max abs | max ulp | RMSE | coverage differs | "
+           "why not rendered |\n" + (with_scene ? "|---" : "") + "|---|---|---|---|---|---|---|---|\n";
+  };
+
+  out << "## Each configuration's worst over the suite\n\n"
+      << "| configuration | rendered | skipped | failed | total s | worst max abs | scene | "
+         "worst max ulp | scene |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const ConfigurationInfo& c : s.configurations) {
+    int rendered = 0, skipped = 0, failed = 0;
+    double seconds = 0, worst_abs = -1, worst_ulp = -1;
+    std::string abs_scene = "–", ulp_scene = "–";
+    for (const SceneRecord& scene : s.scenes) {
+      for (const RenderRecord& r : scene.renders) {
+        if (r.configuration != c.name) continue;
+        rendered += r.status == RenderStatus::rendered;
+        skipped += r.status == RenderStatus::skipped;
+        failed += r.status == RenderStatus::failed;
+        if (r.status == RenderStatus::rendered) seconds += r.timing.median;
+        if (!r.error) continue;
+        const auto a = r.error->find("max_abs"), u = r.error->find("max_ulp");
+        if (a != r.error->end() && !(a->second <= worst_abs)) {
+          worst_abs = a->second;
+          abs_scene = scene.name;
+        }
+        if (u != r.error->end() && !(u->second <= worst_ulp)) {
+          worst_ulp = u->second;
+          ulp_scene = scene.name;
+        }
+      }
+    }
+    if (worst_abs == 0) abs_scene = "every scene";
+    if (worst_ulp == 0) ulp_scene = "every scene";
+    out << "| " << cell(c.name) << " | " << rendered << " | " << skipped << " | " << failed
+        << " | " << format_short(seconds) << " | "
+        << (worst_abs < 0 ? "–" : format_short(worst_abs)) << " | " << cell(abs_scene) << " | "
+        << (worst_ulp < 0 ? "–" : format_short(worst_ulp)) << " | " << cell(ulp_scene) << " |\n";
+  }
+
+  out << "\n## Stability: the stiff and extreme scenes\n\n" << header(true);
+  for (const SceneRecord& scene : s.scenes)
+    if (scene.name.rfind("stiff_", 0) == 0) renders_rows(out, scene, true);
+
+  out << "\n## Every scene\n";
+  for (const SceneRecord& scene : s.scenes) {
+    out << "\n### " << scene.name << "\n\n" << scene.file << ", " << scene.width << "×"
+        << scene.height << "\n\n";
+    if (!scene.error.empty()) {
+      out << "Not loaded: " << cell(scene.error) << "\n";
+      continue;
+    }
+    out << header(false);
+    renders_rows(out, scene, false);
+  }
+  return out.str();
+}
 
 std::string totals_line(const Summary& s) {
   const auto& t = s.totals;

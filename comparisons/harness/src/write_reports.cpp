@@ -71,6 +71,7 @@ void write_reports(const std::string& out_dir, Summary& summary, bool plot) {
   write_summary(summary_path, summary);
   write_text_file((fs::path(out_dir) / "junit.xml").string(), junit_xml(summary));
   write_text_file((fs::path(out_dir) / "report.md").string(), markdown_report(summary));
+  write_text_file((fs::path(out_dir) / "errors.md").string(), errors_report(summary));
   write_text_file((fs::path(out_dir) / "report.html").string(), html_report(summary));
 }
 

@@ -13,6 +13,10 @@ namespace shadeproof::harness {
 std::string junit_xml(const Summary& summary);
 // A summary short enough for a pull-request comment: totals, then failing pairs only.
 std::string markdown_report(const Summary& summary);
+// errors.md: error against the truth and run time for every scene and configuration, with
+// each configuration's worst over the suite and the stiff_* scenes on their own: the
+// report to publish (reports/suite/), where report.md is the gate's verdict.
+std::string errors_report(const Summary& summary);
 // The totals in one line, as report.md and `run` give them: "25 scenes, 120 gated pairs: 118
 // passed, 0 warned, 0 failed, 2 skipped (skipped pairs are not passes)", and the scenes
 // failed by a load error or a failed render no pair names, when there are any.
