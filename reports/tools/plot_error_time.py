@@ -71,7 +71,7 @@ def plot(plt, data, title, path):
     ax.set_xlabel("run time, seconds (median)")
     ax.set_ylabel("max abs error against the truth")
     ax.set_title(title)
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="best", fontsize=8)  # the least overlap with the points
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
