@@ -53,10 +53,15 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   const model::PngEncoding encoding =
       args.png_encoding == "srgb" ? model::PngEncoding::kSrgb : model::PngEncoding::kLinear;
 
-  for (const auto& [option, path] : {std::pair{"--json", &args.json}, std::pair{"-o", &args.diff},
-                                     std::pair{"--heatmap", &args.heatmap},
-                                     std::pair{"--mask", &args.mask}}) {
-    if (!path->empty()) check_output_file(option, *path, {args.a, args.b});
+  struct Output {
+    const char* option;
+    const std::string* path;
+    const char* extension;  // what is written: an EXR, a PNG, or JSON (any name)
+  };
+  for (const Output& o : {Output{"--json", &args.json, ""}, Output{"-o", &args.diff, ".exr"},
+                          Output{"--heatmap", &args.heatmap, ".png"},
+                          Output{"--mask", &args.mask, ".png"}}) {
+    if (!o.path->empty()) check_output_file(o.option, *o.path, {args.a, args.b}, o.extension);
   }
   const model::Image a = compare::read_image(args.a, encoding);
   const model::Image b = compare::read_image(args.b, encoding);

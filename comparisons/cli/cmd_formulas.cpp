@@ -62,8 +62,8 @@ int run(const FormulasArgs& args) {
     }
   }
   if (args.contracts) return check_contracts(options);
-  // Where the results go is checked before the measurements run.
-  if (!args.json.empty()) check_output_file("--json", args.json);
+  // Where the results go is checked before the measurements run (--out first: --json may
+  // name a file in it).
   if (!args.out.empty()) {
     std::error_code error;
     std::filesystem::create_directories(args.out, error);
@@ -73,6 +73,7 @@ int run(const FormulasArgs& args) {
                                   (error ? error.message() : std::string("not a directory")));
     }
   }
+  if (!args.json.empty()) check_output_file("--json", args.json);
   const formulas_report::Report report = formulas_report::run(options);
   const std::string json = formulas_report::to_json(report).dump(1) + "\n";
   if (!args.json.empty()) write_file(args.json, json);

@@ -69,7 +69,10 @@ void check_output_file(const std::string& option, const std::string& path,
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != extension) refuse("expected a " + extension + " file name (the image is OpenEXR)");
+    if (ext != extension) {
+      refuse("expected a " + extension + " file name (the file written is " +
+             (extension == ".exr" ? "OpenEXR" : extension == ".png" ? "PNG" : extension) + ")");
+    }
   }
 }
 

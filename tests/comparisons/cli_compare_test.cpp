@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 
 namespace {
 
@@ -115,6 +116,18 @@ TEST_F(CliCompare, OutputsThatWouldOverwriteAnInputOrHaveNoDirectoryAreRefused) 
   EXPECT_EQ(fs::file_size(b), size_before);
   EXPECT_NO_THROW(model::read_exr(b));
   EXPECT_FALSE(fs::exists(dir / "none"));
+  // Each image output needs its format's name.
+  for (const auto& [option, name, expected] :
+       {std::tuple{"-o", "d.png", ".exr"}, std::tuple{"--heatmap", "h.exr", ".png"},
+        std::tuple{"--mask", "m.jpg", ".png"}}) {
+    const std::string target = (dir / name).string();
+    const CliRun run = shadeproof_compare(a + " " + b + " " + option + " " + target);
+    EXPECT_EQ(run.exit_code, 2) << option << " " << target << ": " << run.output;
+    EXPECT_NE(run.output.find(std::string("expected a ") + expected + " file name"),
+              std::string::npos)
+        << run.output;
+    EXPECT_FALSE(fs::exists(target));
+  }
 }
 
 TEST_F(CliCompare, WritesJsonDiffHeatmapAndMask) {

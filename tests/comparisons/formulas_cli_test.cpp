@@ -25,9 +25,13 @@ const nlohmann::json& reduced_run() {
   static const nlohmann::json j = [] {
     const fs::path dir = out_dir();
     fs::remove_all(dir);
-    const test::CliRun run =
-        test::run_shadeproof("formulas", "--samples 12 --seed 5 --out '" + dir.string() + "'");
+    // --json into the --out directory, which does not exist yet: --out is created first.
+    const test::CliRun run = test::run_shadeproof(
+        "formulas", "--samples 12 --seed 5 --out '" + dir.string() + "' --json '" +
+                        (dir / "copy.json").string() + "'");
     EXPECT_EQ(run.exit_code, 0) << run.output;
+    std::ifstream copy(dir / "copy.json");
+    EXPECT_TRUE(copy.good()) << "no --json file";
     std::ifstream f(dir / "formulas.json");
     return f ? nlohmann::json::parse(f) : nlohmann::json();
   }();

@@ -138,6 +138,25 @@ TEST_F(HarnessRun, AFailedRenderFailsTheRunEvenWhenNoPairNamesIt) {
         << e.what();
   }
   EXPECT_FALSE(fs::exists(dir_ / "refused" / "summary.json"));  // refused before rendering
+
+  // Gated with a configuration that is not in the run: the pair fails on the failed render
+  // (it is not skipped because its other side is missing), and the scene with it.
+  const auto gated = testing::write_tiny_suite(dir_ / "gated", R"({"version": 1, "why": "test",
+    "default": {"why": "a broken renderer against one not in the run", "pairs": [
+      {"a": "cmd-broken", "b": "reference-64", "why": "b is not rendered"}]}})");
+  RunOptions g = options_for(gated, dir_ / "gated-out");
+  g.commands.push_back("broken=cmd:/nonexistent/renderer {scene} {out}");
+  EXPECT_EQ(run_suite(g), model::kExitFail);
+  const Summary gs = read_summary((dir_ / "gated-out" / "summary.json").string());
+  EXPECT_EQ(gs.totals.failed, 3);
+  for (const SceneRecord& scene : gs.scenes) {
+    ASSERT_EQ(scene.pairs.size(), 1u);
+    EXPECT_EQ(scene.pairs[0].verdict, Verdict::fail) << scene.name << ": " << scene.pairs[0].reason;
+    ASSERT_FALSE(scene.pairs[0].failures.empty());
+    EXPECT_NE(scene.pairs[0].failures[0].find("cmd-broken failed to render"), std::string::npos);
+    EXPECT_TRUE(unpaired_failures(scene).empty()) << "reported twice: " << scene.name;
+  }
+
   o.commands.clear();
   EXPECT_THROW(run_suite(o), model::BackendUnavailable);  // cmd required, none given
   EXPECT_FALSE(fs::exists(dir_ / "refused" / "summary.json"));
@@ -175,6 +194,47 @@ TEST_F(HarnessRun, TheCommandLineEndsWithTheTotals) {
   const Summary s = read_summary((dir_ / "out" / "summary.json").string());
   EXPECT_NE(totals_line(s).find("; 3 scenes failed by a render no pair names"), std::string::npos)
       << totals_line(s);
+}
+
+// A failed render fails its scene unless a failed pair reports it: a pair that names it but
+// was skipped (or passed) does not hide it.
+TEST(HarnessResults, AFailedRenderIsReportedByAFailedPairOrFailsItsScene) {
+  SceneRecord scene;
+  RenderRecord broken;
+  broken.configuration = "cmd-broken";
+  broken.status = RenderStatus::failed;
+  scene.renders.push_back(broken);
+  PairRecord pair;
+  pair.a = "cmd-broken";
+  pair.b = "reference-64";
+  for (const Verdict v : {Verdict::skipped, Verdict::pass, Verdict::warn}) {
+    pair.verdict = v;
+    scene.pairs = {pair};
+    EXPECT_EQ(unpaired_failures(scene).size(), 1u) << verdict_name(v);
+  }
+  pair.verdict = Verdict::fail;
+  scene.pairs = {pair};
+  EXPECT_TRUE(unpaired_failures(scene).empty());
+  pair.a = "cmd-other";  // a failed pair about something else
+  scene.pairs = {pair};
+  EXPECT_EQ(unpaired_failures(scene).size(), 1u);
+  Summary s;
+  s.scenes = {scene};
+  tally(s);
+  EXPECT_EQ(s.exit_code, model::kExitFail);
+  EXPECT_EQ(s.scenes[0].verdict, Verdict::fail);
+}
+
+TEST(HarnessText, Utf8PrefixNeverSplitsACharacter) {
+  const std::string text = "a·b²c";  // '·' and '²' are two bytes each
+  EXPECT_EQ(utf8_prefix(text, 100), text);
+  EXPECT_EQ(utf8_prefix(text, 1), "a");
+  EXPECT_EQ(utf8_prefix(text, 2), "a");  // not half of '·'
+  EXPECT_EQ(utf8_prefix(text, 3), "a·");
+  EXPECT_EQ(utf8_prefix(text, 5), "a·b");
+  EXPECT_EQ(utf8_prefix(text, 6), "a·b²");
+  EXPECT_EQ(utf8_prefix("", 3), "");
+  EXPECT_EQ(utf8_prefix("€", 2), "");  // three bytes
 }
 
 TEST(HarnessCommandLookup, ProgramStartableFollowsPath) {

@@ -48,7 +48,7 @@ std::string pairs_table(const Summary& s) {
       << "|---|---|---|---|---|---|\n";
   for (const auto& [name, c] : counts) {
     out << "| " << cell(name) << " | " << c.pass << " | " << c.warn << " | " << c.fail << " | "
-        << c.skipped << " | " << cell(c.reason.substr(0, 160)) << " |\n";
+        << c.skipped << " | " << cell(utf8_prefix(c.reason, 160)) << " |\n";
   }
   return out.str() + "\n";
 }
@@ -101,7 +101,7 @@ void renders_rows(std::ostringstream& out, const SceneRecord& scene, bool with_s
     } else {
       out << (r.configuration == "truth" ? "(the truth) | | |" : "– | – | – | –");
     }
-    out << " | " << cell(r.status == RenderStatus::rendered ? "" : r.reason.substr(0, 120))
+    out << " | " << cell(r.status == RenderStatus::rendered ? "" : utf8_prefix(r.reason, 120))
         << " |\n";
   }
 }
@@ -148,8 +148,8 @@ std::string errors_report(const Summary& s) {
         }
       }
     }
-    if (worst_abs == 0) abs_scene = "every scene";
-    if (worst_ulp == 0) ulp_scene = "every scene";
+    if (worst_abs == 0) abs_scene = "every scene it rendered";
+    if (worst_ulp == 0) ulp_scene = "every scene it rendered";
     out << "| " << cell(c.name) << " | " << rendered << " | " << skipped << " | " << failed
         << " | " << format_short(seconds) << " | "
         << (worst_abs < 0 ? "–" : format_short(worst_abs)) << " | " << cell(abs_scene) << " | "

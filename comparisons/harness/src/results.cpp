@@ -41,11 +41,12 @@ std::vector<const RenderRecord*> unpaired_failures(const SceneRecord& scene) {
   std::vector<const RenderRecord*> out;
   for (const RenderRecord& r : scene.renders) {
     if (r.status != RenderStatus::failed) continue;
-    bool named = false;
+    bool reported = false;  // by a failed pair that names it
     for (const PairRecord& p : scene.pairs)
-      named = named || p.a == r.configuration || p.b == r.configuration ||
-              p.thresholds.floor == r.configuration;
-    if (!named) out.push_back(&r);
+      reported = reported || (p.verdict == Verdict::fail &&
+                              (p.a == r.configuration || p.b == r.configuration ||
+                               p.thresholds.floor == r.configuration));
+    if (!reported) out.push_back(&r);
   }
   return out;
 }

@@ -67,6 +67,16 @@ struct Rendered {
 bool settle_without_images(PairRecord& pair, const std::map<std::string, Rendered>& rendered) {
   std::vector<std::string> names{pair.b, pair.a};
   if (!pair.thresholds.floor.empty()) names.insert(names.begin() + 1, pair.thresholds.floor);
+  // A failed render fails the pair even when another of its renders is missing or skipped
+  // (POV-Ray crashed, so reference-raycast was not rendered): never hidden as a skip.
+  for (const std::string& name : names) {
+    const auto it = rendered.find(name);
+    if (it != rendered.end() && it->second.record->status == RenderStatus::failed) {
+      pair.verdict = Verdict::fail;
+      pair.failures.push_back(name + " failed to render: " + it->second.record->reason);
+    }
+  }
+  if (pair.verdict == Verdict::fail) return true;
   for (const std::string& name : names) {
     const auto it = rendered.find(name);
     if (it == rendered.end()) {
@@ -78,11 +88,6 @@ bool settle_without_images(PairRecord& pair, const std::map<std::string, Rendere
     if (r.status == RenderStatus::skipped) {
       pair.verdict = Verdict::skipped;
       pair.reason = name + " skipped: " + r.reason;
-      return true;
-    }
-    if (r.status == RenderStatus::failed) {
-      pair.verdict = Verdict::fail;
-      pair.failures.push_back(name + " failed to render: " + r.reason);
       return true;
     }
   }

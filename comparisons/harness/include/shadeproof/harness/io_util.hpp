@@ -1,6 +1,7 @@
 // Small helpers the report writers share: files, escaping, number formatting.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -14,6 +15,10 @@ std::string read_text_file(const std::string& path);  // throws model::IoError
 // &, <, >, " and ' as entities: safe in XML and HTML text and attribute values. Characters
 // XML 1.0 forbids (control characters other than tab, newline, return) become U+FFFD.
 std::string xml_escape(std::string_view text);
+
+// At most `bytes` bytes of UTF-8 text, cut before a character that would not fit whole (a
+// byte cut could split a multi-byte character such as '·' and leave invalid UTF-8).
+std::string utf8_prefix(std::string_view text, std::size_t bytes);
 
 // Four significant digits ("3.142e-07", "0.5"), "inf", "nan": for tables read by people.
 std::string format_short(double value);

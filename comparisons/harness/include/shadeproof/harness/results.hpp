@@ -93,9 +93,9 @@ const char* verdict_name(Verdict verdict);
 const char* status_name(RenderStatus status);
 Verdict worse(Verdict a, Verdict b);  // fail > warn > pass > skipped
 
-// The scene's renders that failed (a crash, a bad exit code, no image) and that no gated pair
-// names (a pair naming one already fails with it): each fails its scene, so that a renderer
-// that does not run is never part of a passed gate.
+// The scene's renders that failed (a crash, a bad exit code, no image) and that no failed
+// gated pair names (a pair naming one fails with it): each fails its scene, so that a
+// renderer that does not run is never part of a passed gate.
 std::vector<const RenderRecord*> unpaired_failures(const SceneRecord& scene);
 
 // Recomputes every scene verdict, the totals and the exit code (1 when any pair or scene
