@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, then run the standard suite
 # (comparisons/scenes/) with the reference, the fast path and POV-Ray: compare, time and gate
-# it, and write the reports into ./out/run/ (report.html, report.md, summary.json, junit.xml).
+# it, and write the reports into ./out/run/ (report.html, report.md, errors.md, summary.json,
+# junit.xml).
 # The gate is the one CI runs (.ci/run): on a clean build it passes.
 # Exit code: that of `shadeproof run` (0 gate passed, 1 a gate failed, 2 bad input, 3 a
 # required backend unavailable). Extra arguments go to `shadeproof run`.
