@@ -60,19 +60,16 @@ void check_output_file(const std::string& option, const std::string& path,
     refuse(fs::exists(parent, error) ? parent.string() + " is not a directory"
                                      : "directory " + parent.string() + " does not exist");
   }
-  for (const std::string& input : inputs) {
-    if (fs::exists(file, error) && fs::equivalent(file, input, error)) {
-      refuse("is the input " + input + " (it would be overwritten)");
-    }
+  if (fs::exists(file, error)) {
+    for (const std::string& input : inputs)
+      if (fs::equivalent(file, input, error))
+        refuse("is the input " + input + " (it would be overwritten)");
   }
   if (!extension.empty()) {
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != extension) {
-      refuse("expected a " + extension + " file name (the file written is " +
-             (extension == ".exr" ? "OpenEXR" : extension == ".png" ? "PNG" : extension) + ")");
-    }
+    if (ext != extension) refuse("expected a " + extension + " file name");
   }
 }
 

@@ -52,6 +52,15 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
+void create_output_directory(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw model::IoError(dir + ": cannot create: " +
+                         (error ? error.message() : std::string("not a directory")));
+  }
+}
+
 std::string utf8_prefix(std::string_view text, std::size_t bytes) {
   if (text.size() <= bytes) return std::string(text);
   std::size_t end = bytes;  // back to the start of the character that would be cut

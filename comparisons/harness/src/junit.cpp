@@ -30,18 +30,10 @@ double seconds_of(const SceneRecord& scene, const std::string& configuration) {
 }  // namespace
 
 std::string junit_xml(const Summary& summary) {
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  // Besides the pairs: a case per scene that failed to load and per unpaired failed render.
-  std::size_t all_tests = 0, all_failures = 0;
-  for (const SceneRecord& scene : summary.scenes) {
-    const std::size_t extra = (scene.error.empty() ? 0 : 1) + unpaired_failures(scene).size();
-    all_tests += scene.pairs.size() + extra;
-    all_failures += extra;
-  }
-  all_failures += static_cast<std::size_t>(summary.totals.failed);
-  out << "<testsuites name=\"shadeproof\" tests=\"" << all_tests << "\" failures=\""
-      << all_failures << "\" skipped=\"" << summary.totals.skipped << "\">\n";
+  // The suites first: the root's counts are their sums (pairs, and a case per scene that
+  // failed to load and per unpaired failed render).
+  std::ostringstream suites;
+  std::size_t all_tests = 0, all_failures = 0, all_skipped = 0;
   for (const SceneRecord& scene : summary.scenes) {
     const std::vector<const RenderRecord*> failed_renders = unpaired_failures(scene);
     std::size_t failures = (scene.error.empty() ? 0 : 1) + failed_renders.size(), skipped = 0;
@@ -51,41 +43,48 @@ std::string junit_xml(const Summary& summary) {
     }
     const std::size_t tests =
         scene.pairs.size() + (scene.error.empty() ? 0 : 1) + failed_renders.size();
-    out << "  <testsuite name=\"" << xml_escape(scene.name) << "\" tests=\"" << tests
-        << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\">\n";
+    all_tests += tests;
+    all_failures += failures;
+    all_skipped += skipped;
+    suites << "  <testsuite name=\"" << xml_escape(scene.name) << "\" tests=\"" << tests
+           << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\">\n";
     if (!scene.error.empty()) {
-      out << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\"load\">\n"
-          << "      <failure message=\"" << xml_escape(scene.error) << "\"/>\n"
-          << "    </testcase>\n";
+      suites << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\"load\">\n"
+             << "      <failure message=\"" << xml_escape(scene.error) << "\"/>\n"
+             << "    </testcase>\n";
     }
     for (const RenderRecord* r : failed_renders) {
-      out << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\"render "
-          << xml_escape(r->configuration) << "\">\n"
-          << "      <failure message=\""
-          << xml_escape(r->configuration + " failed to render: " + r->reason) << "\"/>\n"
-          << "    </testcase>\n";
+      suites << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\"render "
+             << xml_escape(r->configuration) << "\">\n"
+             << "      <failure message=\""
+             << xml_escape(r->configuration + " failed to render: " + r->reason) << "\"/>\n"
+             << "    </testcase>\n";
     }
     for (const PairRecord& p : scene.pairs) {
-      out << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\""
-          << xml_escape(p.a + " vs " + p.b) << "\" time=\"" << seconds_of(scene, p.a)
-          << "\">\n";
+      suites << "    <testcase classname=\"" << xml_escape(scene.name) << "\" name=\""
+             << xml_escape(p.a + " vs " + p.b) << "\" time=\"" << seconds_of(scene, p.a)
+             << "\">\n";
       if (p.verdict == Verdict::fail) {
         std::string message;
         for (const auto& f : p.failures) message += (message.empty() ? "" : "; ") + f;
-        out << "      <failure message=\"" << xml_escape(message) << "\">"
-            << xml_escape(numbers(p.metrics) + "\nwhy these thresholds: " + p.why)
-            << "</failure>\n";
+        suites << "      <failure message=\"" << xml_escape(message) << "\">"
+               << xml_escape(numbers(p.metrics) + "\nwhy these thresholds: " + p.why)
+               << "</failure>\n";
       } else if (p.verdict == Verdict::skipped) {
-        out << "      <skipped message=\"" << xml_escape(p.reason) << "\"/>\n";
+        suites << "      <skipped message=\"" << xml_escape(p.reason) << "\"/>\n";
       } else {
-        out << "      <system-out>" << xml_escape(verdict_name(p.verdict)) << ' '
-            << xml_escape(numbers(p.metrics)) << "</system-out>\n";
+        suites << "      <system-out>" << xml_escape(verdict_name(p.verdict)) << ' '
+               << xml_escape(numbers(p.metrics)) << "</system-out>\n";
       }
-      out << "    </testcase>\n";
+      suites << "    </testcase>\n";
     }
-    out << "  </testsuite>\n";
+    suites << "  </testsuite>\n";
   }
-  out << "</testsuites>\n";
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<testsuites name=\"shadeproof\" tests=\"" << all_tests << "\" failures=\""
+      << all_failures << "\" skipped=\"" << all_skipped << "\">\n"
+      << suites.str() << "</testsuites>\n";
   return out.str();
 }
 

@@ -1,6 +1,7 @@
 // Merging shard reports: one summary from many, the scene folders copied beside it.
 #include "shadeproof/harness/merge.hpp"
 
+#include "shadeproof/harness/io_util.hpp"
 #include "shadeproof/harness/reports.hpp"
 #include "shadeproof/harness/runner.hpp"
 #include "shadeproof/harness/summary_json.hpp"
@@ -75,11 +76,7 @@ int merge_reports(const std::vector<std::string>& dirs, const std::string& out_d
     shards.push_back(read_summary(summary_path(dir)));
   }
   Summary merged = merge_summaries(shards, dirs);
-  fs::create_directories(out_dir, error);
-  if (error || !fs::is_directory(out_dir)) {
-    throw model::IoError(out_dir + ": cannot create: " +
-                         (error ? error.message() : std::string("not a directory")));
-  }
+  create_output_directory(out_dir);
   for (std::size_t i = 0; i < shards.size(); ++i) {
     for (const SceneRecord& scene : shards[i].scenes) {
       const fs::path from = fs::path(dirs[i]) / scene_folder(scene.name);

@@ -3,6 +3,8 @@
 
 #include "shadeproof/model/errors.hpp"
 
+#include <algorithm>
+
 namespace shadeproof::harness {
 
 const char* verdict_name(Verdict verdict) {
@@ -69,9 +71,9 @@ void tally(Summary& summary) {
     }
   }
   summary.totals = totals;
-  bool failed = totals.failed > 0;
-  for (const SceneRecord& scene : summary.scenes)
-    failed = failed || !scene.error.empty() || !unpaired_failures(scene).empty();
+  // A scene fails with a failed pair, a load error or an unpaired failed render.
+  const bool failed = std::any_of(summary.scenes.begin(), summary.scenes.end(),
+                                  [](const SceneRecord& s) { return s.verdict == Verdict::fail; });
   summary.exit_code = failed ? model::kExitFail : model::kExitOk;
 }
 

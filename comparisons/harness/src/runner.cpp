@@ -6,6 +6,7 @@
 #include "shadeproof/harness/command_backend.hpp"
 #include "shadeproof/harness/configuration.hpp"
 #include "shadeproof/harness/gate.hpp"
+#include "shadeproof/harness/io_util.hpp"
 #include "shadeproof/harness/pair_compare.hpp"
 #include "shadeproof/harness/progress.hpp"
 #include "shadeproof/harness/reports.hpp"
@@ -308,9 +309,7 @@ int run_suite(const RunOptions& options) {
   std::vector<model::Scene> loaded;
   for (const SuiteScene& s : scenes) loaded.push_back(model::load_scene(s.path));
 
-  std::error_code error;
-  fs::create_directories(options.out_dir, error);
-  if (error) throw model::IoError(options.out_dir + ": cannot create: " + error.message());
+  create_output_directory(options.out_dir);
 
   Summary summary;
   summary.suite = options.suite_dir;

@@ -11,6 +11,9 @@ namespace shadeproof::harness {
 // model::IoError naming the file.
 void write_text_file(const std::string& path, std::string_view text);
 std::string read_text_file(const std::string& path);  // throws model::IoError
+// Creates an output directory (and its parents) unless it exists; throws model::IoError
+// "DIR: cannot create: …" when it cannot be made or is not a directory.
+void create_output_directory(const std::string& dir);
 
 // &, <, >, " and ' as entities: safe in XML and HTML text and attribute values. Characters
 // XML 1.0 forbids (control characters other than tab, newline, return) become U+FFFD.
