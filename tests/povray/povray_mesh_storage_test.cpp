@@ -8,7 +8,7 @@
 // compared with its distance from the origin.
 #include "povray_test_util.hpp"
 #include "shadeproof/model/scene_io.hpp"
-#include "world_mesh.hpp"
+#include "shadeproof/model/world_mesh.hpp"
 
 #if SHADEPROOF_HAVE_REFERENCE
 #include "shadeproof/render/reference_renderer.hpp"
@@ -45,7 +45,7 @@ model::Scene as_povray_stores_meshes(const model::Scene& scene) {
         object.shading == model::Shading::phong && object.normals != model::NormalSource::face;
     model::Object copy = object;
     if (!with_normals) copy.normals = model::NormalSource::face;
-    const detail::WorldMesh world = detail::world_mesh(copy);
+    const model::WorldMesh world = model::world_mesh(copy);
     model::Mesh mesh;
     for (std::size_t t = 0; t < world.triangles.size(); ++t) {
       const auto base = static_cast<std::uint32_t>(mesh.positions.size());

@@ -3,6 +3,7 @@
 #include "process.hpp"
 #include "shadeproof/model/errors.hpp"
 #include "shadeproof/model/png_io.hpp"
+#include "shadeproof/model/temp_dir.hpp"
 #include "shadeproof/povray/povray_runner.hpp"
 
 #include <cmath>
@@ -28,29 +29,7 @@ std::string tail(const std::string& text, std::size_t max_chars = 2000) {
   return text.size() <= max_chars ? text : "…" + text.substr(text.size() - max_chars);
 }
 
-// A fresh private directory, removed by the destructor unless kept.
-class TempDir {
- public:
-  TempDir() {
-    const char* root = std::getenv("TMPDIR");
-    std::string pattern = std::string(root && *root ? root : "/tmp") + "/shadeproof-povray-XXXXXX";
-    if (mkdtemp(pattern.data()) == nullptr)
-      throw model::IoError(pattern + ": cannot create a temporary directory");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    if (!keep_) fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  void keep() { keep_ = true; }
-
- private:
-  fs::path path_;
-  bool keep_ = false;
-};
+using model::TempDir;
 
 std::string first_line_with(const std::string& text, const std::string& what) {
   std::istringstream in(text);
@@ -108,15 +87,6 @@ void fill_background(model::Image& image, const model::Vec3& background) {
 
 }  // namespace
 
-const char* to_string(Fidelity fidelity) {
-  switch (fidelity) {
-    case Fidelity::exact: return "exact";
-    case Fidelity::approximate: return "approximate";
-    case Fidelity::not_expressible: return "not expressible";
-  }
-  return "?";
-}
-
 std::vector<TermClass> classify(const model::Scene& scene) {
   return detail::map_scene(scene).terms;
 }
@@ -135,7 +105,7 @@ bool available(const Options& options, std::string* why) {
     if (why) *why = std::move(reason);
     return false;
   };
-  TempDir dir;
+  TempDir dir("shadeproof-povray");
   const auto result = detail::run_process({options.executable, "--version"}, dir.path(),
                                           dir.path() / "stdout.txt", dir.path() / "stderr.txt",
                                           std::min(options.timeout_seconds, 30.0));
@@ -152,7 +122,7 @@ bool available(const Options& options, std::string* why) {
 
 model::Image run_sdl(const std::string& sdl, int width, int height, OutputFormat format,
                      const Options& options, Log* log) {
-  TempDir dir;
+  TempDir dir("shadeproof-povray");
   if (options.keep_files) dir.keep();
   {
     std::ofstream out(dir.path() / "scene.pov", std::ios::binary);

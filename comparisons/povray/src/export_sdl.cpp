@@ -9,7 +9,7 @@
 // `direction` is written instead of `angle` so no degree/tangent round trip enters.
 #include "map_parts.hpp"
 #include "sdl_text.hpp"
-#include "world_mesh.hpp"
+#include "shadeproof/model/world_mesh.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,7 +81,7 @@ void write_mesh(std::ostream& out, const model::Object& object, const detail::Po
                             object.normals != model::NormalSource::face;
   model::Object copy_for_normals = object;
   if (!with_normals) copy_for_normals.normals = model::NormalSource::face;
-  const detail::WorldMesh mesh = detail::world_mesh(copy_for_normals);
+  const model::WorldMesh mesh = model::world_mesh(copy_for_normals);
   if (mesh.triangles.empty()) return;  // POV-Ray refuses an empty mesh2
   out << "mesh2 {\n  vertex_vectors {\n    " << integer(static_cast<long long>(mesh.positions.size()));
   for (const auto& p : mesh.positions) out << ",\n    " << vector3(p);

@@ -6,7 +6,7 @@
 // whose three normals are equal is made flat and takes its face normal instead
 // (povray_facts_test: Mesh2TriangleWithEqualNormalsIsFlat).
 #include "map_parts.hpp"
-#include "world_mesh.hpp"
+#include "shadeproof/model/world_mesh.hpp"
 
 #include <cmath>
 
@@ -76,13 +76,13 @@ void map_objects(const model::Scene& scene, Mapping& mapping) {
     if (object.normals == model::NormalSource::face || object.shading != model::Shading::phong) {
       term("face normals", Fidelity::exact, "mesh2 without normal_vectors");
     } else {
-      const WorldMesh world = world_mesh(object);
+      const model::WorldMesh world = model::world_mesh(object);
       std::size_t flat_mismatch = 0;
       for (std::size_t t = 0; t < world.triangles.size(); ++t) {
         const auto& n = world.corner_normals[t];
         if (!equal_as_float(n[0], n[1]) || !equal_as_float(n[0], n[2])) continue;
         const auto& tri = world.triangles[t];
-        const Vec3 f = face_normal(world.positions[tri[0]], world.positions[tri[1]],
+        const Vec3 f = model::face_normal(world.positions[tri[0]], world.positions[tri[1]],
                                    world.positions[tri[2]]);
         if (std::abs(f.dot(n[0])) < 1.0 - 1e-12) ++flat_mismatch;
       }

@@ -4,6 +4,7 @@
 // and which facts about POV-Ray were verified by which test render.
 #pragma once
 
+#include "shadeproof/model/fidelity.hpp"
 #include "shadeproof/model/image.hpp"
 #include "shadeproof/model/scene.hpp"
 
@@ -21,17 +22,9 @@ struct Options {
   bool check_version = true;
 };
 
-enum class Fidelity { exact, approximate, not_expressible };
-
-// One term of the scene and how POV-Ray expresses it, e.g.
-// {"attenuation k0+k1·d+k2·d² on light 2", not_expressible, "POV-Ray's fade is 2/(1+(d/D)^p)"}.
-struct TermClass {
-  std::string term;
-  Fidelity fidelity;
-  std::string why;
-};
-
-const char* to_string(Fidelity fidelity);
+using model::Fidelity;
+using model::TermClass;
+using model::to_string;
 
 // Every term the scene uses, in scene order (camera, lights, materials in use, objects,
 // environment). Deterministic.

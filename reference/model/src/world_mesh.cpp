@@ -1,7 +1,7 @@
 // World-space positions and normals of a mesh object (docs/conventions.md, "Vectors at a
 // surface point"): positions by the transform, normals by the inverse transpose of its upper
 // 3×3, vertex normals n = Σnᵢ/|Σnᵢ| over the faces sharing the vertex position.
-#include "world_mesh.hpp"
+#include "shadeproof/model/world_mesh.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -9,10 +9,9 @@
 #include <cmath>
 #include <map>
 
-namespace shadeproof::povray::detail {
+namespace shadeproof::model {
 namespace {
 
-using model::Vec3;
 
 // Exact position key: faces share a vertex when their positions are bit-identical.
 struct PositionLess {
@@ -41,7 +40,7 @@ Vec3 face_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
   return normalized_or_zero((p1 - p0).cross(p2 - p0));
 }
 
-WorldMesh world_mesh(const model::Object& object) {
+WorldMesh world_mesh(const Object& object) {
   WorldMesh out;
   const auto& mesh = object.mesh;
   const Eigen::Matrix3d linear = object.transform.topLeftCorner<3, 3>();
@@ -53,10 +52,10 @@ WorldMesh world_mesh(const model::Object& object) {
 
   const std::vector<Vec3>* given = nullptr;
   switch (object.normals) {
-    case model::NormalSource::face: return out;
-    case model::NormalSource::file: given = &mesh.file_normals; break;
-    case model::NormalSource::analytic: given = &mesh.analytic_normals; break;
-    case model::NormalSource::vertex: break;
+    case NormalSource::face: return out;
+    case NormalSource::file: given = &mesh.file_normals; break;
+    case NormalSource::analytic: given = &mesh.analytic_normals; break;
+    case NormalSource::vertex: break;
   }
   out.corner_normals.reserve(out.triangles.size());
   if (given != nullptr) {
@@ -78,8 +77,8 @@ WorldMesh world_mesh(const model::Object& object) {
     const std::array<Vec3, 3> p = {p0, p1, p2};
     for (int k = 0; k < 3; ++k) {
       Vec3 w = unit;
-      if (object.vertex_weighting == model::VertexWeighting::area) w = cross;
-      if (object.vertex_weighting == model::VertexWeighting::angle)
+      if (object.vertex_weighting == VertexWeighting::area) w = cross;
+      if (object.vertex_weighting == VertexWeighting::angle)
         w = unit * corner_angle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
       auto [it, inserted] = sums.try_emplace(p[k], Vec3::Zero());
       it->second += w;
@@ -93,4 +92,4 @@ WorldMesh world_mesh(const model::Object& object) {
   return out;
 }
 
-}  // namespace shadeproof::povray::detail
+}  // namespace shadeproof::model
