@@ -1,6 +1,7 @@
 # comparisons/: the harness libraries and the `shadeproof` command line.
 # Each harness part is a folder with its own CMakeLists.txt defining shadeproof::<part>.
-foreach(part compare harness povray mesa formulas)
+# The external backends come before the harness, which links those that were built.
+foreach(part compare povray mesa harness formulas)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()

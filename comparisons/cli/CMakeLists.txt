@@ -17,6 +17,8 @@ if(TARGET shadeproof_fast_faulty AND TARGET shadeproof_harness_faulty AND
     string(TOUPPER ${lib} LIB)
     if(lib STREQUAL "fast")
       target_link_libraries(shadeproof-faulty PRIVATE shadeproof_fast_faulty)
+    elseif(lib STREQUAL "mesa" AND TARGET shadeproof_mesa_faulty)
+      target_link_libraries(shadeproof-faulty PRIVATE shadeproof_mesa_faulty)
     elseif(lib STREQUAL "harness")
       target_link_libraries(shadeproof-faulty PRIVATE shadeproof_harness_faulty)
     elseif(TARGET shadeproof::${lib})

@@ -13,6 +13,9 @@
 #if SHADEPROOF_HAVE_POVRAY
 #include "shadeproof/povray/povray_backend.hpp"
 #endif
+#if SHADEPROOF_HAVE_MESA
+#include "shadeproof/mesa/mesa_backend.hpp"
+#endif
 
 #include <unistd.h>
 
@@ -42,6 +45,9 @@ struct RenderArgs {
   std::uint64_t max_pixels = model::LoadOptions{}.max_pixels;
   std::string povray = "povray";
   double timeout = 120.0;
+  std::string gl_driver = "llvmpipe";
+  std::string fragment_shader;
+  std::string vertex_shader;
   bool quiet = false;
 };
 
@@ -182,13 +188,45 @@ model::Image render_povray(const model::Scene& scene, const RenderArgs& args,
 }
 #endif
 
+#if SHADEPROOF_HAVE_MESA
+model::Image render_mesa(const model::Scene& scene, const RenderArgs& args,
+                         std::ostream& log_out) {
+  mesa::Options options;
+  options.driver = args.gl_driver == "softpipe" ? mesa::Driver::softpipe : mesa::Driver::llvmpipe;
+  options.threads = args.threads;
+  options.timeout_seconds = args.timeout;
+  options.fragment_shader = args.fragment_shader;
+  options.vertex_shader = args.vertex_shader;
+  mesa::Log log;
+  model::Image image = mesa::render(scene, options, &log);
+  log_out << "mesa: " << log.renderer << ", OpenGL " << log.version << ", GLSL "
+          << log.glsl_version << "; programs " << image.metadata["shadeproof:mesa_programs"]
+          << "; set-up " << log.setup_seconds << " s, frame " << log.seconds << " s\n";
+  for (const auto& term : log.terms) {
+    if (term.fidelity == model::Fidelity::approximate)
+      log_out << "  approximate: " << term.term << " (" << term.why << ")\n";
+  }
+  if (!log.messages.empty()) log_out << "  compiler: " << log.messages;
+  image.metadata["shadeproof:backend"] = "mesa";
+  image.metadata["shadeproof:visibility"] = "raster";
+  image.metadata["shadeproof:precision"] = "24";
+  if (!args.fragment_shader.empty())
+    image.metadata["shadeproof:fragment_shader"] = args.fragment_shader;
+  if (!args.vertex_shader.empty()) image.metadata["shadeproof:vertex_shader"] = args.vertex_shader;
+  return image;
+}
+#endif
+
 int run_render(const RenderArgs& args, CLI::App& command) {
   const bool reference_only = command.count("--precision") + command.count("--visibility") +
                                   command.count("--inputs") + command.count("--certify") +
                                   command.count("--certify-samples") >
                               0;
   const bool fast_only = command.count("--mode") + command.count("--target") > 0;
-  const bool povray_only = command.count("--povray") + command.count("--timeout") > 0;
+  const bool povray_only = command.count("--povray") > 0;
+  const bool mesa_only = command.count("--gl-driver") + command.count("--fragment-shader") +
+                             command.count("--vertex-shader") > 0;
+  const bool external = args.backend == "povray" || args.backend == "mesa";
   if (args.backend != "reference" && reference_only) {
     std::cerr << "error: --precision, --visibility, --inputs and --certify belong to the "
                  "reference backend\n";
@@ -199,11 +237,21 @@ int run_render(const RenderArgs& args, CLI::App& command) {
     return model::kExitBadInput;
   }
   if (args.backend != "povray" && povray_only) {
-    std::cerr << "error: --povray and --timeout belong to the povray backend\n";
+    std::cerr << "error: --povray belongs to the povray backend\n";
+    return model::kExitBadInput;
+  }
+  if (args.backend != "mesa" && mesa_only) {
+    std::cerr << "error: --gl-driver, --fragment-shader and --vertex-shader belong to the mesa "
+                 "backend\n";
+    return model::kExitBadInput;
+  }
+  if (!external && command.count("--timeout") > 0) {
+    std::cerr << "error: --timeout belongs to the povray and mesa backends\n";
     return model::kExitBadInput;
   }
 
-  check_output_file("-o", args.output, {args.scene_path}, ".exr");
+  check_output_file("-o", args.output,
+                    {args.scene_path, args.fragment_shader, args.vertex_shader}, ".exr");
 
   model::LoadOptions load_options;
   load_options.max_pixels = args.max_pixels;
@@ -230,6 +278,13 @@ int run_render(const RenderArgs& args, CLI::App& command) {
     image = render_fast(scene, args, log_out);
 #else
     std::cerr << "error: this build has no fast backend\n";
+    return model::kExitUnavailable;
+#endif
+  } else if (args.backend == "mesa") {
+#if SHADEPROOF_HAVE_MESA
+    image = render_mesa(scene, args, log_out);
+#else
+    std::cerr << "error: this build has no mesa backend (OSMesa was not found at build time)\n";
     return model::kExitUnavailable;
 #endif
   } else {
@@ -262,8 +317,9 @@ Runner setup(CLI::App& app) {
   command
       ->add_option("--backend", args->backend,
                    "reference: the high-precision oracle; fast: the SIMD rasterizer; "
-                   "povray: POV-Ray 3.7 (an independent ray tracer)")
-      ->check(CLI::IsMember({"reference", "fast", "povray"}))
+                   "povray: POV-Ray 3.7 (an independent ray tracer); mesa: OpenGL through "
+                   "Mesa (fixed function and GLSL, docs/mesa.md)")
+      ->check(CLI::IsMember({"reference", "fast", "povray", "mesa"}))
       ->capture_default_str();
   command
       ->add_option("--precision", args->precision,
@@ -301,10 +357,25 @@ Runner setup(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--povray", args->povray, "povray: the POV-Ray executable")
       ->capture_default_str();
-  command->add_option("--timeout", args->timeout, "povray: seconds before it is killed")
+  command
+      ->add_option("--gl-driver", args->gl_driver,
+                   "mesa: the Gallium driver, llvmpipe (LLVM JIT) or softpipe (interpreter)")
+      ->check(CLI::IsMember({"llvmpipe", "softpipe"}))
+      ->capture_default_str();
+  command
+      ->add_option("--fragment-shader", args->fragment_shader,
+                   "mesa: your own GLSL fragment shader, drawn on every object under the "
+                   "documented interface (docs/mesa.md, \"Your own shader\")")
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--vertex-shader", args->vertex_shader,
+                   "mesa: your own GLSL vertex shader (with --fragment-shader)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--timeout", args->timeout, "povray, mesa: seconds before it is killed")
       ->check(kSeconds)
       ->capture_default_str();
-  command->add_option("--threads", args->threads, "Worker threads, 0 = all cores")
+  command->add_option("--threads", args->threads,
+                      "Worker threads, 0 = all cores (mesa: llvmpipe's LP_NUM_THREADS)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   command

@@ -79,12 +79,15 @@ Runner setup(CLI::App& app) {
       ->add_option("--backends", args->backends,
                    "Comma list: reference (truth, lower precisions, float32 inputs), fast "
                    "(accurate and fast modes), povray (POV-Ray and the truth in raycast "
-                   "visibility, reference-raycast), or single configurations (reference-53, "
-                   "reference-f32in, fast-accurate, …). The truth is always rendered.")
+                   "visibility, reference-raycast), mesa (OpenGL: mesa-llvmpipe and "
+                   "mesa-softpipe), or single configurations (reference-53, reference-f32in, "
+                   "fast-accurate, mesa-llvmpipe, …). The truth is always rendered.")
       ->capture_default_str();
   command->add_option("--backend", o.commands,
                       "Your own renderer: 'cmd:PROGRAM ARGS {scene} {out}' or "
-                      "'NAME=cmd:…' (no shell; exit code 4 means not expressible)");
+                      "'NAME=cmd:…' (no shell; exit code 4 means not expressible); your own "
+                      "GLSL shaders: 'NAME=mesa-glsl:FRAG[,VERT]' (configuration glsl-NAME, "
+                      "docs/mesa.md)");
   command
       ->add_option("--precision", o.truth_bits,
                    "Significand bits of the truth (113 float128; more: MPFR, slow)")
@@ -96,8 +99,8 @@ Runner setup(CLI::App& app) {
   command->add_option("--shard", o.shard, "Run slice I of N (I/N, 1 ≤ I ≤ N) of the suite");
   command->add_option("--require", args->require,
                       "Backends that must be in this build and able to run (reference, fast, "
-                      "cmd, povray; mesa is in no build yet; cmd: every --backend program can "
-                      "be started): exit 3 otherwise, before anything is rendered");
+                      "cmd, povray, mesa; cmd: every --backend program can be started; mesa: "
+                      "every Gallium driver the run uses makes a context): exit 3 otherwise, before anything is rendered");
   command->add_option("--threads", o.threads, "Worker threads, 0 = all cores")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
@@ -105,7 +108,8 @@ Runner setup(CLI::App& app) {
                       "The POV-Ray 3.7 executable (looked up on PATH unless it has a '/')")
       ->capture_default_str();
   command->add_option("--time-limit,--timeout", o.command_time_limit,
-                      "cmd and povray backends: seconds per render (--timeout as in render)")
+                      "cmd, povray and mesa backends: seconds per render (--timeout as in "
+                      "render)")
       ->check(CLI::Range(0.001, 1e6))
       ->capture_default_str();
   command->add_flag("--keep-images", o.keep_images, "Keep every EXR in OUT/scenes/<scene>/");

@@ -17,11 +17,11 @@ target_compile_definitions(shadeproof_harness_objects PRIVATE
 # The backends and the comparison library, each only when its target exists, so the build
 # never breaks while one of them is not there yet. The fast path is compiled against its
 # header only; which copy is linked is the archive's choice below.
-foreach(lib reference fast compare)
+foreach(lib reference fast compare mesa)
   if(TARGET shadeproof::${lib})
-    if(lib STREQUAL "fast")
+    if(lib STREQUAL "fast" OR lib STREQUAL "mesa")
       target_include_directories(shadeproof_harness_objects PRIVATE
-        $<TARGET_PROPERTY:shadeproof_fast,INTERFACE_INCLUDE_DIRECTORIES>)
+        $<TARGET_PROPERTY:shadeproof_${lib},INTERFACE_INCLUDE_DIRECTORIES>)
     else()
       target_link_libraries(shadeproof_harness_objects PUBLIC shadeproof::${lib})
     endif()
@@ -29,8 +29,7 @@ foreach(lib reference fast compare)
     target_compile_definitions(shadeproof_harness_objects PRIVATE SHADEPROOF_HARNESS_HAVE_${LIB}=1)
   endif()
 endforeach()
-# The povray library is added after this folder (comparisons/CMakeLists.txt), so its target
-# does not exist yet: linked by name, resolved when the build is generated.
+# The povray library (always built: it needs nothing at build time).
 if(EXISTS "${PROJECT_SOURCE_DIR}/comparisons/povray/CMakeLists.txt")
   target_link_libraries(shadeproof_harness_objects PUBLIC shadeproof::povray)
   target_compile_definitions(shadeproof_harness_objects PRIVATE SHADEPROOF_HARNESS_HAVE_POVRAY=1)
@@ -39,11 +38,18 @@ endif()
 add_library(shadeproof_harness STATIC)  # its objects: linking the object library adds them
 add_library(shadeproof::harness ALIAS shadeproof_harness)
 target_link_libraries(shadeproof_harness PUBLIC shadeproof_harness_objects)
-if(TARGET shadeproof::fast)
-  target_link_libraries(shadeproof_harness PRIVATE shadeproof::fast)
-endif()
+# The fast path and Mesa each have a fault-injection copy: the clean ones here, the faulty ones
+# in shadeproof_harness_faulty.
+foreach(lib fast mesa)
+  if(TARGET shadeproof::${lib})
+    target_link_libraries(shadeproof_harness PRIVATE shadeproof::${lib})
+  endif()
+endforeach()
 if(TARGET shadeproof_fast_faulty)
   add_library(shadeproof_harness_faulty STATIC)
   target_link_libraries(shadeproof_harness_faulty
     PUBLIC shadeproof_harness_objects PRIVATE shadeproof_fast_faulty)
+  if(TARGET shadeproof_mesa_faulty)
+    target_link_libraries(shadeproof_harness_faulty PRIVATE shadeproof_mesa_faulty)
+  endif()
 endif()

@@ -13,6 +13,9 @@
 #if SHADEPROOF_HARNESS_HAVE_POVRAY
 #include "shadeproof/povray/povray_backend.hpp"
 #endif
+#if SHADEPROOF_HARNESS_HAVE_MESA
+#include "shadeproof/mesa/mesa_backend.hpp"
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -99,6 +102,24 @@ model::Image render_once(const Configuration& c, const RenderRequest& request, d
       break;
 #endif
     }
+    case BackendKind::mesa: {
+#if SHADEPROOF_HARNESS_HAVE_MESA
+      // The frame's own time (upload, draw, glFinish, read back), as for the in-process
+      // backends: the child process, the context and shader compilation are set-up.
+      mesa::Options options;
+      options.driver = c.gl_driver == "softpipe" ? mesa::Driver::softpipe : mesa::Driver::llvmpipe;
+      options.threads = request.threads;
+      options.timeout_seconds = request.time_limit_seconds;
+      options.fragment_shader = c.fragment_shader;
+      options.vertex_shader = c.vertex_shader;
+      mesa::Log log;
+      model::Image image = mesa::render(*request.scene, options, &log);
+      seconds = log.seconds;
+      return image;
+#else
+      break;
+#endif
+    }
     case BackendKind::command:
       return render_command(c, request, seconds);
   }
@@ -128,10 +149,26 @@ bool backend_in_build(BackendKind backend) {
 #else
       return false;
 #endif
+    case BackendKind::mesa:
+#if SHADEPROOF_HARNESS_HAVE_MESA
+      return true;
+#else
+      return false;
+#endif
     case BackendKind::command:
       return true;
   }
   return false;
+}
+
+bool mesa_available([[maybe_unused]] const std::string& driver, std::string* why) {
+#if SHADEPROOF_HARNESS_HAVE_MESA
+  return mesa::available(driver == "softpipe" ? mesa::Driver::softpipe : mesa::Driver::llvmpipe,
+                         why);
+#else
+  if (why) *why = "this build has no mesa backend (OSMesa was not found at build time)";
+  return false;
+#endif
 }
 
 bool povray_available([[maybe_unused]] const std::string& executable, std::string* why) {
@@ -150,6 +187,7 @@ bool backend_in_build(const std::string& name) {
   if (name == "fast") return backend_in_build(BackendKind::fast);
   if (name == "cmd") return true;
   if (name == "povray") return backend_in_build(BackendKind::povray);
+  if (name == "mesa") return backend_in_build(BackendKind::mesa);
   return false;
 }
 
@@ -159,6 +197,7 @@ const char* backend_name(BackendKind backend) {
     case BackendKind::fast: return "fast";
     case BackendKind::command: return "cmd";
     case BackendKind::povray: return "povray";
+    case BackendKind::mesa: return "mesa";
   }
   return "?";
 }

@@ -26,13 +26,21 @@ std::optional<int> reference_bits(const std::string& name) {
   return bits;
 }
 
-bool is_command_name(const std::string& name) {
-  if (name == "cmd") return true;
-  if (name.rfind("cmd-", 0) != 0 || name.size() == 4) return false;
-  return std::all_of(name.begin() + 4, name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
+// "<prefix><NAME>", NAME non-empty of a-z, 0-9, _ and -.
+bool is_prefixed_name(const std::string& name, std::string_view prefix) {
+  if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) return false;
+  return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end(),
+                     [](char c) {
+                       return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+                              c == '-';
+                     });
 }
+
+bool is_command_name(const std::string& name) {
+  return name == "cmd" || is_prefixed_name(name, "cmd-");
+}
+
+bool is_user_shader_name(const std::string& name) { return is_prefixed_name(name, "glsl-"); }
 
 std::string scalar_label(int bits) {
   switch (bits) {
@@ -82,6 +90,39 @@ Configuration povray_backend() {
   return c;
 }
 
+// OpenGL through Mesa, with one Gallium driver: float32 arithmetic, raster visibility.
+Configuration mesa_with(const std::string& driver) {
+  Configuration c;
+  c.name = "mesa-" + driver;
+  c.backend = BackendKind::mesa;
+  c.gl_driver = driver;
+  c.precision_bits = 24;
+  c.label = "OpenGL, Mesa " + driver;
+  return c;
+}
+
+// "NAME=mesa-glsl:FRAG[,VERT]": the user's shaders, drawn by llvmpipe.
+Configuration user_shader(const std::string& value) {
+  const auto equals = value.find('=');
+  const std::string spec = equals == std::string::npos ? value : value.substr(equals + 1);
+  Configuration c = mesa_with("llvmpipe");
+  c.name = equals == std::string::npos ? "" : "glsl-" + value.substr(0, equals);
+  if (spec.rfind("mesa-glsl:", 0) != 0 || !is_user_shader_name(c.name)) {
+    throw model::InputError("--backend", value,
+                            "expected 'NAME=mesa-glsl:FRAGMENT[,VERTEX]' (NAME of a-z, 0-9, _ "
+                            "and -)");
+  }
+  const std::string files = spec.substr(10);
+  const auto comma = files.find(',');
+  c.fragment_shader = files.substr(0, comma);
+  if (comma != std::string::npos) c.vertex_shader = files.substr(comma + 1);
+  if (c.fragment_shader.empty() || (comma != std::string::npos && c.vertex_shader.empty()))
+    throw model::InputError("--backend", value, "a shader file name is empty");
+  c.label = "OpenGL, Mesa llvmpipe, shaders " + c.fragment_shader +
+            (c.vertex_shader.empty() ? "" : ", " + c.vertex_shader);
+  return c;
+}
+
 Configuration reference_raycast(int truth_bits) {
   Configuration c = reference_at(truth_bits, false);
   c.name = "reference-raycast";
@@ -119,8 +160,10 @@ Configuration command_backend(const std::string& value) {
 
 bool is_configuration_name(const std::string& name) {
   return name == "truth" || name == "reference-f32in" || name == "reference-raycast" ||
-         name == "povray" || name == "fast-accurate" ||
-         name == "fast-fast" || reference_bits(name).has_value() || is_command_name(name);
+         name == "povray" || name == "fast-accurate" || name == "fast-fast" ||
+         name == "mesa-llvmpipe" || name == "mesa-softpipe" ||
+         reference_bits(name).has_value() || is_command_name(name) ||
+         is_user_shader_name(name);
 }
 
 std::string canonical_name(const std::string& name, int truth_bits) {
@@ -136,7 +179,7 @@ std::vector<Configuration> make_configurations(const std::vector<std::string>& b
     c.name = canonical_name(c.name, truth_bits);
     const bool present = std::any_of(out.begin(), out.end(),
                                      [&](const Configuration& o) { return o.name == c.name; });
-    if (present && c.backend == BackendKind::command) {
+    if (present && (c.backend == BackendKind::command || !c.fragment_shader.empty())) {
       throw model::InputError("--backend", token, "a second backend named " + c.name);
     }
     if (!present) out.push_back(std::move(c));
@@ -155,6 +198,11 @@ std::vector<Configuration> make_configurations(const std::vector<std::string>& b
     } else if (token == "povray") {
       add(povray_backend(), token);
       add(reference_raycast(truth_bits), token);
+    } else if (token == "mesa") {
+      add(mesa_with("llvmpipe"), token);
+      add(mesa_with("softpipe"), token);
+    } else if (token == "mesa-llvmpipe" || token == "mesa-softpipe") {
+      add(mesa_with(token.substr(5)), token);
     } else if (token == "reference-raycast") {
       add(reference_raycast(truth_bits), token);
     } else if (token == "reference-f32in") {
@@ -165,13 +213,18 @@ std::vector<Configuration> make_configurations(const std::vector<std::string>& b
       add(reference_at(*bits, false), token);
     } else {
       throw model::InputError("--backends", token,
-                              "unknown backend (expected reference, fast, povray, truth, "
+                              "unknown backend (expected reference, fast, povray, mesa, truth, "
                               "reference-<bits>, reference-f32in, reference-raycast, "
-                              "fast-accurate, fast-fast; "
-                              "own renderers come with --backend 'cmd:…')");
+                              "fast-accurate, fast-fast, mesa-llvmpipe, mesa-softpipe; "
+                              "own renderers come with --backend 'cmd:…', own shaders with "
+                              "--backend 'NAME=mesa-glsl:FRAG[,VERT]')");
     }
   }
-  for (const std::string& value : commands) add(command_backend(value), value);
+  for (const std::string& value : commands) {
+    const bool shader = value.find("=mesa-glsl:") != std::string::npos &&
+                        value.find("cmd:") == std::string::npos;
+    add(shader ? user_shader(value) : command_backend(value), value);
+  }
   return out;
 }
 

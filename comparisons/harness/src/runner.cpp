@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace shadeproof::harness {
 namespace {
@@ -40,6 +41,17 @@ void check_required(const std::vector<std::string>& required, const RunOptions& 
     std::string why;
     if (name == "povray" && !povray_available(options.povray_executable, &why)) {
       throw model::BackendUnavailable("povray is required (--require) but unavailable: " + why);
+    }
+    if (name == "mesa") {  // every driver the run uses (llvmpipe when it uses none)
+      std::set<std::string> drivers;
+      for (const Configuration& c : configurations)
+        if (c.backend == BackendKind::mesa) drivers.insert(c.gl_driver);
+      if (drivers.empty()) drivers.insert("llvmpipe");
+      for (const std::string& driver : drivers) {
+        if (!mesa_available(driver, &why))
+          throw model::BackendUnavailable("mesa (" + driver +
+                                          ") is required (--require) but unavailable: " + why);
+      }
     }
     if (name == "cmd") {  // every program given with --backend can be started
       bool any = false;
@@ -114,10 +126,11 @@ const RenderRecord* record_of(const std::vector<RenderRecord>& renders, const st
   return nullptr;
 }
 
-// Facts of the run the scenes share: POV-Ray's availability is checked once (~0.7 s).
+// Facts of the run the scenes share: the external backends' availability is checked once
+// (POV-Ray ~0.7 s, each Mesa driver ~0.1 s).
 struct RunContext {
   bool with_povray = false;
-  std::string povray_unavailable;  // why, empty when it runs
+  std::map<std::string, std::string> unavailable;  // configuration name → why
 };
 
 // reference-raycast beside POV-Ray: rendered only for scenes with a povray pair that POV-Ray
@@ -173,8 +186,8 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
     if (!backend_in_build(c.backend)) {
       record.reason = std::string("unavailable: this build has no ") + backend_name(c.backend) +
                       " backend";
-    } else if (c.backend == BackendKind::povray && !context.povray_unavailable.empty()) {
-      record.reason = "unavailable: " + context.povray_unavailable;
+    } else if (const auto it = context.unavailable.find(c.name); it != context.unavailable.end()) {
+      record.reason = "unavailable: " + it->second;
     } else if (c.name == "reference-raycast" && context.with_povray &&
                settle_raycast(record, entry, loaded, gate, scene.renders, images)) {
       // skipped, or the truth's image
@@ -321,9 +334,19 @@ int run_suite(const RunOptions& options) {
   RunContext context;
   context.with_povray = std::any_of(configurations.begin(), configurations.end(),
                                     [](const Configuration& c) { return c.backend == BackendKind::povray; });
-  if (context.with_povray && backend_in_build(BackendKind::povray)) {
+  std::map<std::string, std::string> driver_unavailable;  // each driver checked once
+  for (const Configuration& c : configurations) {
+    if (!backend_in_build(c.backend)) continue;
     std::string why;
-    if (!povray_available(options.povray_executable, &why)) context.povray_unavailable = why;
+    if (c.backend == BackendKind::povray &&
+        !povray_available(options.povray_executable, &why))
+      context.unavailable[c.name] = why;
+    if (c.backend == BackendKind::mesa) {
+      if (!driver_unavailable.count(c.gl_driver))
+        driver_unavailable[c.gl_driver] = mesa_available(c.gl_driver, &why) ? "" : why;
+      if (!driver_unavailable[c.gl_driver].empty())
+        context.unavailable[c.name] = driver_unavailable[c.gl_driver];
+    }
   }
 
   Progress progress(options.progress, scenes.size() * configurations.size());

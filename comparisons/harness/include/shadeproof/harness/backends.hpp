@@ -11,9 +11,10 @@
 
 namespace shadeproof::harness {
 
-// Whether this build contains the backend ("reference", "fast", "povray"; "cmd" always).
+// Whether this build contains the backend ("reference", "fast", "povray", "mesa"; "cmd"
+// always).
 bool backend_in_build(BackendKind backend);
-bool backend_in_build(const std::string& name);  // "reference", "fast", "cmd", "povray"
+bool backend_in_build(const std::string& name);  // "reference", "fast", "cmd", "povray", "mesa"
 const char* backend_name(BackendKind backend);
 
 struct RenderRequest {
@@ -22,7 +23,7 @@ struct RenderRequest {
   std::string output_path;  // {out} of the cmd backend (an EXR it writes)
   int repeat = 1;
   int threads = 0;
-  double time_limit_seconds = 600.0;  // cmd and povray backends: per run
+  double time_limit_seconds = 600.0;  // cmd, povray and mesa backends: per run
   std::string povray_executable = "povray";  // checked once by the runner (povray_available)
 };
 
@@ -42,6 +43,10 @@ RenderOutcome render_configuration(const Configuration& configuration,
 // Whether the POV-Ray executable runs and is POV-Ray 3.7 (false in a build without the povray
 // backend); *why: its version line, or what is wrong.
 bool povray_available(const std::string& executable, std::string* why);
+
+// Whether Mesa makes a context with this Gallium driver ("llvmpipe", "softpipe"); false in a
+// build without the mesa backend. *why: GL_RENDERER and GL_VERSION, or what is wrong.
+bool mesa_available(const std::string& driver, std::string* why);
 
 // Median, min and max of the samples (the median of an even count is the mean of the two
 // middle ones).
