@@ -1,0 +1,100 @@
+// Users' shaders: refused with the file and line when they do not compile, killed at the time
+// limit when they hang, and held to the truth by the gate: the correct example passes, the one
+// with the classic bug fails with a report that points at pixels.
+#include "cli_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace shadeproof::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Scratch {
+  fs::path dir;
+  Scratch() {
+    dir = fs::temp_directory_path() /
+          ("shadeproof-mesa-test-" + std::to_string(::getpid()) + "-" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+};
+
+const std::string kScene = std::string(SHADEPROOF_SCENES_DIR) + "/phong_sphere.json";
+const std::string kExamples = SHADEPROOF_EXAMPLES_DIR;
+
+TEST(MesaUserShader, ACompileErrorNamesTheFileAndTheLine) {
+  Scratch s;
+  const std::string frag = s.write("broken.frag",
+                                   "#version 330 compatibility\n"
+                                   "void main() {\n"
+                                   "  sp_colour = vec4(undeclared_name, 1.0);\n"
+                                   "}\n");
+  const std::string out = (s.dir / "out.exr").string();
+  const CliRun run = run_shadeproof(
+      "render", "--backend mesa --fragment-shader '" + frag + "' '" + kScene + "' -o '" + out + "'");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(frag + ": line 3: GLSL error"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MesaUserShader, AHangingShaderIsKilledAtTheTimeLimit) {
+  Scratch s;
+  const std::string frag = s.write("hang.frag",
+                                   "#version 330 compatibility\n"
+                                   "void main() {\n"
+                                   "  float x = 0.0;\n"
+                                   "  while (sp_light_count >= 0) x += 1.0;\n"
+                                   "  sp_colour = vec4(x);\n"
+                                   "}\n");
+  const std::string out = (s.dir / "out.exr").string();
+  const CliRun run = run_shadeproof("render", "--backend mesa --timeout 3 --fragment-shader '" +
+                                                  frag + "' '" + kScene + "' -o '" + out + "'");
+  EXPECT_NE(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("killed after"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MesaUserShader, NotExpressibleScenesExitFour) {
+  Scratch s;
+  const CliRun run = run_shadeproof(
+      "render", "--backend mesa '" + std::string(SHADEPROOF_SCENES_DIR) +
+                    "/analytic_sphere.json' -o '" + (s.dir / "out.exr").string() + "'");
+  EXPECT_EQ(run.exit_code, 4) << run.output;
+  EXPECT_NE(run.output.find("analytic sphere"), std::string::npos) << run.output;
+}
+
+// The two commands of the README: the correct Blinn–Phong example passes the gate, the one
+// whose halfway vector is not normalised fails it at the highlight.
+TEST(MesaUserShader, TheGatePassesTheCorrectExampleAndFailsTheBuggyOne) {
+  Scratch s;
+  const std::string suite = std::string(SHADEPROOF_MESA_TEST_DATA) + "/shader_suite";
+  auto run_with = [&](const std::string& shader, const std::string& out) {
+    return run_shadeproof("run", "--suite '" + suite + "' --out '" + out +
+                                     "' --backends reference-f32in --backend 'mine=mesa-glsl:" +
+                                     kExamples + "/" + shader + "' --require mesa --quiet");
+  };
+  const CliRun good = run_with("blinn_phong.frag", (s.dir / "good").string());
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  const CliRun bad = run_with("blinn_phong_unnormalised_halfway.frag", (s.dir / "bad").string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  std::ifstream report(s.dir / "bad" / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("glsl-mine"), std::string::npos);
+  EXPECT_NE(text.find("worst"), std::string::npos) << "the failure names its worst pixel";
+  EXPECT_NE(text.find(" at ("), std::string::npos) << "and where it is";
+}
+
+}  // namespace
+}  // namespace shadeproof::test
