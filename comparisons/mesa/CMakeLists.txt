@@ -30,13 +30,14 @@ set(shadeproof_mesa_sources
   src/backend.cpp
   src/child.cpp
   src/classify.cpp
+  src/faults.cpp
   src/geometry.cpp
   src/gl_frame.cpp
   src/program.cpp
   ${shadeproof_mesa_embedded})
 # The clean library, and with SHADEPROOF_FAULT_INJECTION its fault-injection copy for
-# `shadeproof-faulty` (src/faults.hpp: SHADEPROOF_FAULT selects a mutation of the shaders or
-# of the fixed-function set-up at run time).
+# `shadeproof-faulty` (src/faults.hpp: SHADEPROOF_MESA_FAULT selects a mutation of the shaders
+# or of the set-up at run time).
 set(shadeproof_mesa_libraries shadeproof_mesa)
 if(SHADEPROOF_FAULT_INJECTION)
   list(APPEND shadeproof_mesa_libraries shadeproof_mesa_faulty)

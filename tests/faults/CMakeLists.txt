@@ -13,6 +13,10 @@ target_compile_definitions(faults_tests PRIVATE
   SHADEPROOF_FAULTY_CLI="$<TARGET_FILE:shadeproof-faulty>"
   SHADEPROOF_SCENE_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes")
 add_dependencies(faults_tests shadeproof shadeproof-faulty)
+if(TARGET shadeproof_mesa_faulty)  # Mesa's faults (shadeproof/mesa/faults.hpp)
+  target_link_libraries(faults_tests PRIVATE shadeproof_mesa_faulty)
+  target_compile_definitions(faults_tests PRIVATE SHADEPROOF_HAVE_MESA_FAULTS=1)
+endif()
 # One test of ~2 minutes on 2 cores (the reference renders once, then 13 fast-path runs).
 gtest_discover_tests(faults_tests DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS faults TIMEOUT 1200)

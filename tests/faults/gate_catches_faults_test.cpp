@@ -7,6 +7,9 @@
 // fault-injection harness (the library `shadeproof-faulty` is built on) in a child process
 // each: the fault is selected once per process, from SHADEPROOF_FAULT.
 #include "faults.hpp"
+#if SHADEPROOF_HAVE_MESA_FAULTS
+#include "shadeproof/mesa/faults.hpp"
+#endif
 #include "shadeproof/harness/runner.hpp"
 #include "shadeproof/harness/summary_json.hpp"
 
@@ -36,19 +39,20 @@ fs::path temp_dir() {
 
 int exit_code_of(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128; }
 
-// The standard suite's gate on the fast path with `fault` selected, in a child process,
-// the reference renders taken from `reuse`. Returns the run's exit code.
-int run_faulty(const std::string& fault, const fs::path& out, const fs::path& reuse) {
+// The standard suite's gate on `backend` with `fault` selected through `variable`, in a child
+// process, the reference renders taken from `reuse`. Returns the run's exit code.
+int run_faulty(const std::string& fault, const fs::path& out, const fs::path& reuse,
+               const char* variable = "SHADEPROOF_FAULT", const char* backend = "fast") {
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
-    setenv("SHADEPROOF_FAULT", fault.c_str(), 1);
+    setenv(variable, fault.c_str(), 1);
     int code = 70;
     try {
       harness::RunOptions o;
       o.suite_dir = SHADEPROOF_SCENE_DIR;
       o.out_dir = out.string();
-      o.backends = {"fast", "reference-f32in"};
+      o.backends = {backend, "reference-f32in"};
       o.reuse_dir = reuse.string();
       o.plot = false;
       o.progress = false;
@@ -123,6 +127,44 @@ TEST(GateCatchesFaults, CleanPassesAndEveryFaultFails) {
   EXPECT_EQ(caught, static_cast<int>(kFaultNames.size()) - 1);
   if (!HasFailure()) fs::remove_all(dir);
 }
+
+#if SHADEPROOF_HAVE_MESA_FAULTS
+// The same for Mesa (llvmpipe): the shaders' and the set-up's faults of
+// comparisons/mesa/src/faults.hpp, selected by SHADEPROOF_MESA_FAULT.
+TEST(GateCatchesFaults, MesaCleanPassesAndEveryFaultFails) {
+  const fs::path dir = temp_dir();
+  const fs::path clean = dir / "clean";
+  const std::string command = std::string(SHADEPROOF_CLI) + " run --suite " +
+                              SHADEPROOF_SCENE_DIR + " --out " + clean.string() +
+                              " --backends mesa-llvmpipe,reference-f32in --threads 2 "
+                              "--keep-images --no-plot --quiet --require mesa";
+  ASSERT_EQ(exit_code_of(std::system(command.c_str())), 0)
+      << "the clean build fails the gate: " << (clean / "report.md").string();
+  int caught = 0;
+  std::string table = "| Mesa fault | caught | scenes whose gate fails |\n|---|---|---|\n";
+  for (std::string_view name : mesa::faults::kFaultNames) {
+    const std::string fault(name);
+    const int code = run_faulty(fault, dir / fault, clean, "SHADEPROOF_MESA_FAULT",
+                                "mesa-llvmpipe");
+    ASSERT_TRUE(fs::exists(dir / fault / "summary.json")) << fault << ": exit " << code;
+    const Caught c = read_run(dir / fault);
+    EXPECT_TRUE(c.problems.empty()) << fault << ": " << c.problems.front();
+    std::string scenes;
+    for (const auto& s : c.scenes) scenes += (scenes.empty() ? "" : ", ") + s;
+    if (fault == "none") {
+      EXPECT_EQ(code, 0) << "the fault-injection build with no fault fails on: " << scenes;
+      continue;
+    }
+    EXPECT_EQ(code, 1) << fault << " is not caught by the gate";
+    caught += code == 1;
+    table += "| " + fault + " | " + (code == 1 ? "yes" : "**no**") + " | " + scenes + " |\n";
+  }
+  std::printf("%s\ncatch rate %d/%zu (runs in %s)\n", table.c_str(), caught,
+              mesa::faults::kFaultNames.size() - 1, dir.c_str());
+  EXPECT_EQ(caught, static_cast<int>(mesa::faults::kFaultNames.size()) - 1);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+#endif
 
 // An unknown fault name stops `shadeproof-faulty` before anything is rendered, with the
 // valid names.

@@ -4,6 +4,7 @@
 // set, which writes its image as EXR (with the log in its metadata) or its refusal as a
 // status file into a private temporary directory.
 #include "child.hpp"
+#include "shadeproof/mesa/faults.hpp"
 #include "gl_frame.hpp"
 #include "shadeproof/mesa/mesa_backend.hpp"
 #include "shadeproof/model/errors.hpp"
@@ -150,6 +151,7 @@ bool available(Driver driver, std::string* why) {
 }
 
 model::Image render(const model::Scene& scene, const Options& options, Log* log) {
+  faults::selected();  // an unknown SHADEPROOF_MESA_FAULT is refused before anything runs
   const std::vector<TermClass> terms = classify(scene, options);
   for (const TermClass& term : terms) {
     if (term.fidelity == Fidelity::not_expressible)

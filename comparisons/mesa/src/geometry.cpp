@@ -3,6 +3,8 @@
 // own primitive id and, for flat shading, its face normal.
 #include "geometry.hpp"
 
+#include "shadeproof/mesa/faults.hpp"
+
 #include "shadeproof/model/world_mesh.hpp"
 
 #include <Eigen/Geometry>
@@ -71,7 +73,8 @@ EyeLight eye_light(const model::Light& light, const Geometry& g) {
   store(out.specular, light.specular);
   const model::Attenuation& a = light.attenuation;
   const bool point = light.type == model::LightType::point;
-  switch (point ? a.form : model::AttenuationForm::none) {
+  const bool attenuated = point && !faults::attenuation_dropped();
+  switch (attenuated ? a.form : model::AttenuationForm::none) {
     case model::AttenuationForm::none: out.attenuation[0] = 1.0f; break;
     case model::AttenuationForm::inverse_square: out.attenuation[2] = 1.0f; break;
     case model::AttenuationForm::polynomial:

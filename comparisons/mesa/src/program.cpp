@@ -9,6 +9,7 @@
 // body's own.
 #include "program.hpp"
 
+#include "shadeproof/mesa/faults.hpp"
 #include "shaders.hpp"
 #include "shadeproof/model/errors.hpp"
 
@@ -79,10 +80,10 @@ std::string assemble(const Stage& stage, Interpolation interpolation) {
   out += std::string("#define SP_INTERPOLATION ") + qualifier(interpolation) + "\n";
   out += stage.type == GL_VERTEX_SHADER ? kVertexDeclarations : kFragmentDeclarations;
   out += kShader_interface_glsl;
-  if (stage.ours) out += kShader_lighting_glsl;
+  if (stage.ours) out += faults::mutate_shader(kShader_lighting_glsl);
   out += "#define main sp_user_main\n";
   out += "#line " + std::to_string(body_first_line) + "\n";
-  out += body;
+  out += stage.ours ? faults::mutate_shader(body) : body;
   out += "\n";
   out += stage.type == GL_VERTEX_SHADER ? kVertexEpilogue : kFragmentEpilogue;
   return out;
