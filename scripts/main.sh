@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, then run the standard suite
-# (comparisons/scenes/) with the reference, the fast path and POV-Ray: compare, time and gate
+# (comparisons/scenes/) with the reference, the fast path, POV-Ray and Mesa (OpenGL, llvmpipe
+# and softpipe): compare, time and gate
 # it, and write the reports into ./out/run/ (report.html, report.md, errors.md, summary.json,
 # junit.xml).
 # The gate is the one CI runs (.ci/run): on a clean build it passes.
@@ -13,6 +14,6 @@ out="${SHADEPROOF_OUT:-$root/out/run}"
 bash "$root/scripts/build.sh"
 status=0
 "$build/shadeproof" run --suite "$root/comparisons/scenes" --out "$out" \
-  --backends reference,fast,povray "$@" || status=$?
+  --backends reference,fast,povray,mesa "$@" || status=$?
 echo "main: report in $out/report.html (summary: $out/report.md)"
 exit $status
