@@ -94,17 +94,36 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(info.param.scene) + "_" + to_string(info.param.driver);
     });
 
-// softpipe resolves pixel centres exactly on an edge by another rule than llvmpipe's top-left:
-// on a scene whose edges all pass through pixel centres, they differ there, and only there.
-TEST(MesaCoverage, SoftpipeOwnsPixelCentresOnEdgesDifferently) {
+// softpipe resolves pixel centres exactly on an edge by another rule than the top-left rule of
+// the reference and llvmpipe: on a scene whose edges all pass through pixel centres (a grid
+// of 4×4 quads, docs/mesa.md "Coverage"), it gives such a pixel to the triangle on its left
+// or above it, where the reference gives it to the one on its right or below; off the edges
+// it owns exactly the reference's pixels.
+TEST(MesaCoverage, SoftpipeGivesPixelCentresOnEdgesToTheTriangleLeftOrAbove) {
+#if !SHADEPROOF_HAVE_REFERENCE
+  GTEST_SKIP() << "this build has no reference backend";
+#else
   const model::Scene scene = standard("raster_pixel_centre_edges");
-  Options llvmpipe, softpipe;
+  Options softpipe;
   softpipe.driver = Driver::softpipe;
-  const model::Image a = render(scene, llvmpipe);
-  const model::Image b = render(scene, softpipe);
-  std::size_t differ = 0;
-  for (std::size_t k = 0; k < a.pixel_count(); ++k) differ += a.id[k] != b.id[k];
+  const model::Image soft = render(scene, softpipe);
+  reference::RenderOptions ro;
+  ro.precision_bits = 53;
+  const model::Image ref = reference::render(scene, ro);
+  const int w = ref.width, h = ref.height;
+  std::size_t differ = 0, left_or_above = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t k = ref.index(x, y);
+      if (soft.id[k] == ref.id[k]) continue;
+      ++differ;
+      const bool from_left = x > 0 && soft.id[k] == ref.id[ref.index(x - 1, y)];
+      const bool from_above = y > 0 && soft.id[k] == ref.id[ref.index(x, y - 1)];
+      left_or_above += from_left || from_above;
+    }
   EXPECT_EQ(differ, 1136u);
+  EXPECT_EQ(left_or_above, differ);
+#endif
 }
 
 TEST(MesaRender, SameImageEveryTime) {
