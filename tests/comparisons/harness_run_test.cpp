@@ -87,7 +87,8 @@ TEST_F(HarnessRun, PassesThenFailsWhenTheThresholdIsZero) {
 TEST_F(HarnessRun, BadInputAndMissingRequiredBackend) {
   const auto suite = testing::write_tiny_suite(dir_ / "suite", gate_comparing("1e-6"));
   RunOptions o = options_for(suite, dir_ / "out");
-  o.require = {"mesa"};  // not in this build
+  o.require = {"povray"};
+  o.povray_executable = (dir_ / "no-such-povray").string();  // cannot be started
   EXPECT_THROW(run_suite(o), model::BackendUnavailable);
   o.require = {"nonsense"};
   EXPECT_THROW(run_suite(o), model::InputError);

@@ -111,7 +111,20 @@ TEST(HarnessConfigurations, CommandBackendsAndRefusals) {
                                                "mine=cmd:other --x {scene} -o {out}"});
   EXPECT_EQ(names_of(c), (std::vector<std::string>{"truth", "cmd", "cmd-mine"}));
   EXPECT_EQ(c[2].command, "other --x {scene} -o {out}");
-  EXPECT_THROW(make_configurations({"mesa"}, 113, {}), model::InputError);
+  // mesa brings both Gallium drivers; a user's shaders come as NAME=mesa-glsl:FRAG[,VERT].
+  EXPECT_EQ(names_of(make_configurations({"mesa"}, 113, {})),
+            (std::vector<std::string>{"truth", "mesa-llvmpipe", "mesa-softpipe"}));
+  const auto shader = make_configurations({}, 113, {"mine=mesa-glsl:a.frag,b.vert"});
+  ASSERT_EQ(names_of(shader), (std::vector<std::string>{"truth", "glsl-mine"}));
+  EXPECT_EQ(shader[1].fragment_shader, "a.frag");
+  EXPECT_EQ(shader[1].vertex_shader, "b.vert");
+  EXPECT_EQ(shader[1].gl_driver, "llvmpipe");
+  for (const char* bad : {"mesa-glsl:a.frag", "mine=mesa-glsl:", "mine=mesa-glsl:a.frag,",
+                          "Bad=mesa-glsl:a.frag"}) {
+    EXPECT_THROW(make_configurations({}, 113, {bad}), model::InputError) << bad;
+  }
+  EXPECT_THROW(make_configurations({}, 113, {"m=mesa-glsl:a.frag", "m=mesa-glsl:b.frag"}),
+               model::InputError);
   // povray brings the truth in raycast visibility it is compared with.
   EXPECT_EQ(names_of(make_configurations({"povray"}, 113, {})),
             (std::vector<std::string>{"truth", "povray", "reference-raycast"}));
@@ -122,11 +135,11 @@ TEST(HarnessConfigurations, CommandBackendsAndRefusals) {
                model::InputError);
   for (const char* name : {"truth", "reference-24", "reference-200", "reference-f32in",
                            "fast-accurate", "fast-fast", "cmd", "cmd-mine", "povray",
-                           "reference-raycast"}) {
+                           "reference-raycast", "mesa-llvmpipe", "mesa-softpipe", "glsl-mine"}) {
     EXPECT_TRUE(is_configuration_name(name)) << name;
   }
   for (const char* name : {"reference", "reference-8", "reference-x", "fast", "cmd-", "cmd-A",
-                           "mesa"}) {
+                           "mesa", "glsl-", "glsl-A"}) {
     EXPECT_FALSE(is_configuration_name(name)) << name;
   }
 }

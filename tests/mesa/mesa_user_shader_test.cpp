@@ -9,6 +9,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 namespace shadeproof::test {
 namespace {
@@ -49,13 +51,41 @@ TEST(MesaUserShader, ACompileErrorNamesTheFileAndTheLine) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Files that are no shader are refused before any process starts, naming the file and the
+// option, and nothing is written.
+TEST(MesaUserShader, FilesThatAreNoShaderAreRefused) {
+  Scratch s;
+  const std::string out = (s.dir / "out.exr").string();
+  const std::string good = kExamples + "/blinn_phong.frag";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--fragment-shader '" + s.write("empty.frag", "  \n") + "'", "the shader is empty"},
+      {"--fragment-shader '" + s.write("nul.frag", std::string("void main() {}\0x", 16)) + "'",
+       "a NUL byte"},
+      {"--fragment-shader '" + s.write("big.frag", std::string(1 << 21, ' ')) + "'",
+       "larger than 1 MiB"},
+      {"--vertex-shader '" + good + "'", "a vertex shader needs a fragment shader"},
+      {"--fragment-shader '" + good + "' --backend fast", "belong to the mesa backend"},
+  };
+  for (const auto& [options, problem] : cases) {
+    const std::string backend = options.find("--backend") == std::string::npos ? "--backend mesa " : "";
+    const CliRun run = run_shadeproof("render", backend + options + " '" + kScene + "' -o '" + out + "'");
+    EXPECT_EQ(run.exit_code, 2) << options << "\n" << run.output;
+    EXPECT_NE(run.output.find(problem), std::string::npos) << options << "\n" << run.output;
+    EXPECT_FALSE(fs::exists(out)) << options;
+  }
+}
+
 TEST(MesaUserShader, AHangingShaderIsKilledAtTheTimeLimit) {
   Scratch s;
   const std::string frag = s.write("hang.frag",
                                    "#version 330 compatibility\n"
                                    "void main() {\n"
                                    "  float x = 0.0;\n"
-                                   "  while (sp_light_count >= 0) x += 1.0;\n"
+                                   // llvmpipe ends a loop after 65535 iterations: three
+                                   // nested ones are ~10^14 a fragment.
+                                   "  for (int i = 0; i >= 0 && sp_light_count >= 0; ++i)\n"
+                                   "    for (int j = 0; j >= 0; ++j)\n"
+                                   "      for (int k = 0; k >= 0; ++k) x += 1.0;\n"
                                    "  sp_colour = vec4(x);\n"
                                    "}\n");
   const std::string out = (s.dir / "out.exr").string();

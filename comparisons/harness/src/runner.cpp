@@ -334,18 +334,24 @@ int run_suite(const RunOptions& options) {
   RunContext context;
   context.with_povray = std::any_of(configurations.begin(), configurations.end(),
                                     [](const Configuration& c) { return c.backend == BackendKind::povray; });
-  std::map<std::string, std::string> driver_unavailable;  // each driver checked once
-  for (const Configuration& c : configurations) {
+  // Each driver checked once; the report's label of a Mesa configuration names the OpenGL
+  // implementation that drew it (GL_RENDERER, GL_VERSION).
+  std::map<std::string, std::pair<bool, std::string>> drivers;
+  for (std::size_t i = 0; i < configurations.size(); ++i) {
+    const Configuration& c = configurations[i];
     if (!backend_in_build(c.backend)) continue;
     std::string why;
     if (c.backend == BackendKind::povray &&
         !povray_available(options.povray_executable, &why))
       context.unavailable[c.name] = why;
     if (c.backend == BackendKind::mesa) {
-      if (!driver_unavailable.count(c.gl_driver))
-        driver_unavailable[c.gl_driver] = mesa_available(c.gl_driver, &why) ? "" : why;
-      if (!driver_unavailable[c.gl_driver].empty())
-        context.unavailable[c.name] = driver_unavailable[c.gl_driver];
+      if (!drivers.count(c.gl_driver)) {
+        const bool ok = mesa_available(c.gl_driver, &why);
+        drivers[c.gl_driver] = {ok, why};
+      }
+      const auto& [ok, text] = drivers[c.gl_driver];
+      if (!ok) context.unavailable[c.name] = text;
+      else summary.configurations[i].label += " (" + text + ")";
     }
   }
 

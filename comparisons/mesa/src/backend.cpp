@@ -106,6 +106,9 @@ detail::UserShader read_shader(const std::string& path, const char* option) {
   std::error_code error;
   if (!fs::is_regular_file(path, error))
     throw model::InputError(path, option, "not a regular file");
+  constexpr std::uintmax_t kMaxShaderBytes = 1 << 20;
+  if (fs::file_size(path, error) > kMaxShaderBytes)
+    throw model::InputError(path, option, "larger than 1 MiB: not a shader");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
