@@ -20,6 +20,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -42,7 +43,7 @@ int exit_code_of(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 
 // The standard suite's gate on `backend` with `fault` selected through `variable`, in a child
 // process, the reference renders taken from `reuse`. Returns the run's exit code.
 int run_faulty(const std::string& fault, const fs::path& out, const fs::path& reuse,
-               const char* variable = "SHADEPROOF_FAULT", const char* backend = "fast") {
+               const char* variable, const char* backend) {
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
@@ -92,22 +93,29 @@ Caught read_run(const fs::path& out) {
   return c;
 }
 
-TEST(GateCatchesFaults, CleanPassesAndEveryFaultFails) {
-  ASSERT_EQ(kFaultNames.size(), 13u) << "none and the twelve faults";
+// One backend's faults: the clean `shadeproof` passes the standard gate on `backend` (its
+// reference renders kept for the faulty runs), the faulty build with fault "none" passes too,
+// and every other fault of `names`, selected through `variable`, fails it. Prints the table
+// README.md shows.
+template <std::size_t N>
+void expect_every_fault_caught(const std::array<std::string_view, N>& names,
+                               const char* variable, const char* backend,
+                               const std::string& extra_options) {
   const fs::path dir = temp_dir();
   const fs::path clean = dir / "clean";
   const std::string command = std::string(SHADEPROOF_CLI) + " run --suite " +
                               SHADEPROOF_SCENE_DIR + " --out " + clean.string() +
-                              " --backends fast,reference-f32in --threads 2 --keep-images "
-                              "--no-plot --quiet";
+                              " --backends " + backend + ",reference-f32in --threads 2 "
+                              "--keep-images --no-plot --quiet" + extra_options;
   ASSERT_EQ(exit_code_of(std::system(command.c_str())), 0)
       << "the clean build fails the gate: " << (clean / "report.md").string();
 
   int caught = 0;
-  std::string table = "| fault | caught | scenes whose gate fails |\n|---|---|---|\n";
-  for (std::string_view name : kFaultNames) {
+  std::string table = std::string("| ") + backend +
+                      " fault | caught | scenes whose gate fails |\n|---|---|---|\n";
+  for (std::string_view name : names) {
     const std::string fault(name);
-    const int code = run_faulty(fault, dir / fault, clean);
+    const int code = run_faulty(fault, dir / fault, clean, variable, backend);
     ASSERT_TRUE(fs::exists(dir / fault / "summary.json")) << fault << ": exit " << code;
     const Caught c = read_run(dir / fault);
     EXPECT_TRUE(c.problems.empty()) << fault << ": " << c.problems.front();
@@ -122,47 +130,23 @@ TEST(GateCatchesFaults, CleanPassesAndEveryFaultFails) {
     table += "| " + fault + " | " + (code == 1 ? "yes" : "**no**") + " | " + scenes + " |\n";
     ::testing::Test::RecordProperty(fault, scenes);
   }
-  std::printf("%s\ncatch rate %d/%zu (runs in %s)\n", table.c_str(), caught,
-              kFaultNames.size() - 1, dir.c_str());
-  EXPECT_EQ(caught, static_cast<int>(kFaultNames.size()) - 1);
-  if (!HasFailure()) fs::remove_all(dir);
+  std::printf("%s\ncatch rate %d/%zu (runs in %s)\n", table.c_str(), caught, N - 1,
+              dir.c_str());
+  EXPECT_EQ(caught, static_cast<int>(N) - 1);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+TEST(GateCatchesFaults, CleanPassesAndEveryFaultFails) {
+  ASSERT_EQ(kFaultNames.size(), 13u) << "none and the twelve faults";
+  expect_every_fault_caught(kFaultNames, "SHADEPROOF_FAULT", "fast", "");
 }
 
 #if SHADEPROOF_HAVE_MESA_FAULTS
 // The same for Mesa (llvmpipe): the shaders' and the set-up's faults of
-// comparisons/mesa/src/faults.hpp, selected by SHADEPROOF_MESA_FAULT.
+// shadeproof/mesa/faults.hpp, selected by SHADEPROOF_MESA_FAULT.
 TEST(GateCatchesFaults, MesaCleanPassesAndEveryFaultFails) {
-  const fs::path dir = temp_dir();
-  const fs::path clean = dir / "clean";
-  const std::string command = std::string(SHADEPROOF_CLI) + " run --suite " +
-                              SHADEPROOF_SCENE_DIR + " --out " + clean.string() +
-                              " --backends mesa-llvmpipe,reference-f32in --threads 2 "
-                              "--keep-images --no-plot --quiet --require mesa";
-  ASSERT_EQ(exit_code_of(std::system(command.c_str())), 0)
-      << "the clean build fails the gate: " << (clean / "report.md").string();
-  int caught = 0;
-  std::string table = "| Mesa fault | caught | scenes whose gate fails |\n|---|---|---|\n";
-  for (std::string_view name : mesa::faults::kFaultNames) {
-    const std::string fault(name);
-    const int code = run_faulty(fault, dir / fault, clean, "SHADEPROOF_MESA_FAULT",
-                                "mesa-llvmpipe");
-    ASSERT_TRUE(fs::exists(dir / fault / "summary.json")) << fault << ": exit " << code;
-    const Caught c = read_run(dir / fault);
-    EXPECT_TRUE(c.problems.empty()) << fault << ": " << c.problems.front();
-    std::string scenes;
-    for (const auto& s : c.scenes) scenes += (scenes.empty() ? "" : ", ") + s;
-    if (fault == "none") {
-      EXPECT_EQ(code, 0) << "the fault-injection build with no fault fails on: " << scenes;
-      continue;
-    }
-    EXPECT_EQ(code, 1) << fault << " is not caught by the gate";
-    caught += code == 1;
-    table += "| " + fault + " | " + (code == 1 ? "yes" : "**no**") + " | " + scenes + " |\n";
-  }
-  std::printf("%s\ncatch rate %d/%zu (runs in %s)\n", table.c_str(), caught,
-              mesa::faults::kFaultNames.size() - 1, dir.c_str());
-  EXPECT_EQ(caught, static_cast<int>(mesa::faults::kFaultNames.size()) - 1);
-  if (!HasFailure()) fs::remove_all(dir);
+  expect_every_fault_caught(mesa::faults::kFaultNames, "SHADEPROOF_MESA_FAULT", "mesa-llvmpipe",
+                            " --require mesa");
 }
 #endif
 
