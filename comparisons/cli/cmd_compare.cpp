@@ -6,6 +6,7 @@
 #include "shadeproof/compare/outputs.hpp"
 #include "shadeproof/compare/report.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -30,20 +31,7 @@ struct CompareArgs {
 };
 
 void write_json(const std::string& path, const nlohmann::json& json) {
-  const std::string temporary = path + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << json.dump(2) << '\n';
-    out.close();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw model::IoError(path + ": cannot write JSON file");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw model::IoError(path + ": cannot write JSON file (rename failed)");
-  }
+  model::write_output_file(path, json.dump(2) + "\n");
 }
 
 int run_compare(const CompareArgs& args, const CLI::App& command) {
@@ -61,7 +49,9 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   for (const Output& o : {Output{"--json", &args.json, ""}, Output{"-o", &args.diff, ".exr"},
                           Output{"--heatmap", &args.heatmap, ".png"},
                           Output{"--mask", &args.mask, ".png"}}) {
-    if (!o.path->empty()) check_output_file(o.option, *o.path, {args.a, args.b}, o.extension);
+    // Given, even as "": checked (an empty path is refused, never taken as "not given").
+    if (command.count(o.option) > 0 || !o.path->empty())
+      check_output_file(o.option, *o.path, {args.a, args.b}, o.extension);
   }
   const model::Image a = compare::read_image(args.a, encoding);
   const model::Image b = compare::read_image(args.b, encoding);

@@ -3,6 +3,7 @@
 #include "command.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 #if SHADEPROOF_HAVE_FORMULAS_REPORT
 #include "shadeproof/formulas_report/report.hpp"
 #endif
@@ -45,9 +46,7 @@ int check_contracts(const formulas_report::Options& options) {
 }
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  if (!f) throw model::IoError(path.string() + ": cannot write");
+  model::write_output_file(path.string(), text);
 }
 
 int run(const FormulasArgs& args) {

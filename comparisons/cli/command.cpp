@@ -1,6 +1,7 @@
 #include "command.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -54,18 +55,16 @@ void check_output_file(const std::string& option, const std::string& path,
   if (path.empty()) refuse("empty path");
   std::error_code error;
   const fs::path file(path);
-  if (fs::is_directory(file, error)) refuse("is a directory (expected a file name)");
-  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, error)) {
-    refuse(fs::exists(parent, error) ? parent.string() + " is not a directory"
-                                     : "directory " + parent.string() + " does not exist");
-  }
-  if (fs::exists(file, error)) {
+  if (fs::exists(file, error)) {  // by identity: a hard link or a symbolic link is caught too
     for (const std::string& input : inputs)
       if (fs::equivalent(file, input, error))
         refuse("is the input " + input + " (it would be overwritten)");
   }
-  if (!extension.empty()) {
+  if (const std::string problem = model::output_file_problem(path); !problem.empty())
+    refuse(problem);
+  const fs::file_status status = fs::status(file, error);
+  const bool device = fs::is_character_file(status) || fs::is_fifo(status);
+  if (!extension.empty() && !device) {
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

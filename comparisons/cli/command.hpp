@@ -31,9 +31,11 @@ extern const CLI::Validator kCount;
 extern const CLI::Validator kSeconds;
 
 // Refuses, before any work is done, an output file that cannot be written where it is named:
-// an empty path, an existing directory, a file in a directory that does not exist, one of
-// `inputs` (the same file under any name), or, when `extension` is given (".exr"), a name
-// without it (any case). Throws model::InputError(option, path, problem).
+// one of `inputs` (the same file under any name), what model::output_file_problem refuses
+// (empty, a directory, a socket, a missing directory, a name too long, an unwritable
+// directory), or, when `extension` is given (".exr"), a name without it (any case; a
+// character device or pipe such as /dev/null takes any data). Throws
+// model::InputError(option, path, problem).
 void check_output_file(const std::string& option, const std::string& path,
                        const std::vector<std::string>& inputs = {},
                        const std::string& extension = {});

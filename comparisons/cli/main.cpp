@@ -3,6 +3,7 @@
 #include "command.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/interrupt.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -37,6 +38,7 @@ const char* kDescription =
 
 int main(int argc, char** argv) {
   using namespace shadeproof;
+  model::handle_interrupts();  // before any thread: an interrupt leaves no child, no temporary
   CLI::App app{kDescription, "shadeproof"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "shadeproof 0.1.0");

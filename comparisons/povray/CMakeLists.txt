@@ -7,7 +7,6 @@ add_library(shadeproof_povray STATIC
   src/map_materials.cpp
   src/map_objects.cpp
   src/mapping.cpp
-  src/process.cpp
   src/world_mesh.cpp)
 add_library(shadeproof::povray ALIAS shadeproof_povray)
 target_include_directories(shadeproof_povray PUBLIC include PRIVATE src)

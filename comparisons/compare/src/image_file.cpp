@@ -1,6 +1,7 @@
 #include "shadeproof/compare/image_file.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -10,8 +11,7 @@ namespace shadeproof::compare {
 
 model::Image read_image(const std::string& path, model::PngEncoding png_encoding) {
   unsigned char signature[8] = {};
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) throw model::IoError(path + ": cannot open: " + std::strerror(errno));
+  std::FILE* file = model::open_input_file(path);  // a FIFO or a device is refused here
   const std::size_t n = std::fread(signature, 1, sizeof signature, file);
   std::fclose(file);
   const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};

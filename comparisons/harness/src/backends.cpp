@@ -3,6 +3,7 @@
 
 #include "shadeproof/harness/command_backend.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/interrupt.hpp"
 
 #if SHADEPROOF_HARNESS_HAVE_REFERENCE
 #include "shadeproof/render/reference_renderer.hpp"
@@ -31,6 +32,7 @@ model::Image render_command(const Configuration& c, const RenderRequest& request
                             double& seconds) {
   const auto argv = substitute(split_command(c.command), request.scene_path, request.output_path);
   std::remove(request.output_path.c_str());
+  const model::TemporaryPath partial(request.output_path);  // an interrupt leaves no half image
   const CommandResult run = run_command(argv, request.time_limit_seconds);
   seconds = run.seconds;
   if (!run.started) throw std::runtime_error(run.error);

@@ -1,22 +1,18 @@
-// Running a user's renderer: posix_spawn (no shell), a time limit, stderr captured.
+// Running a user's renderer: model::run_process (no shell, a time limit), stderr captured.
 #include "shadeproof/harness/command_backend.hpp"
 
 #include "shadeproof/model/errors.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
+#include "shadeproof/model/interrupt.hpp"
+#include "shadeproof/model/process.hpp"
+
 #include <unistd.h>
 
-#include <chrono>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <thread>
-
-extern char** environ;
 
 namespace shadeproof::harness {
 namespace {
@@ -129,57 +125,27 @@ bool program_startable(const std::string& program, std::string* why) {
 
 CommandResult run_command(const std::vector<std::string>& argv, double time_limit_seconds) {
   CommandResult result;
-  char stderr_path[] = "/tmp/shadeproof-cmd-stderr-XXXXXX";
-  const int stderr_fd = mkstemp(stderr_path);
+  const char* root = std::getenv("TMPDIR");
+  std::string stderr_path = std::string(root && *root ? root : "/tmp") +
+                            "/shadeproof-cmd-stderr-XXXXXX";
+  const int stderr_fd = mkstemp(stderr_path.data());
   if (stderr_fd < 0) {
-    result.error = std::string("cannot create a file for stderr: ") + std::strerror(errno);
+    result.error = stderr_path + ": cannot create a file for stderr: " + std::strerror(errno);
     return result;
   }
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, stderr_fd, STDERR_FILENO);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attributes, 0);  // its own group: the time limit kills it all
-
-  std::vector<char*> args;
-  for (const std::string& word : argv) args.push_back(const_cast<char*>(word.c_str()));
-  args.push_back(nullptr);
-
-  const auto start = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
   close(stderr_fd);
-  if (spawned != 0) {
-    result.error = "cannot start " + argv[0] + ": " + std::strerror(spawned);
-    read_and_remove(stderr_path);
-    return result;
-  }
-  result.started = true;
+  const model::TemporaryPath interrupted(stderr_path);  // removed if the run is interrupted
 
-  int status = 0;
-  for (;;) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid) break;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (elapsed > time_limit_seconds) {
-      kill(-pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      result.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(elapsed < 1.0 ? 2 : 20));
-  }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
+  model::ProcessOptions options;
+  options.stderr_path = stderr_path;
+  options.time_limit_seconds = time_limit_seconds;
+  const model::ProcessResult run = model::run_process(argv, options);
+  result.started = run.started;
+  if (!run.started) result.error = "cannot start " + argv[0] + ": " + run.start_error;
+  result.timed_out = run.timed_out;
+  result.exit_code = run.exit_code;
+  result.signal = run.signal;
+  result.seconds = run.seconds;
   result.stderr_text = read_and_remove(stderr_path);
   return result;
 }

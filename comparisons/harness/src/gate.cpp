@@ -4,6 +4,7 @@
 
 #include "shadeproof/harness/configuration.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -228,11 +229,8 @@ Gate parse_gate(const std::string& text, const std::string& path,
 }
 
 Gate load_gate(const std::string& path, const std::vector<std::string>& scene_names) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw model::InputError(path, "", "cannot read the gate file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_gate(text.str(), path, scene_names);
+  return parse_gate(model::read_input_file(path, model::kMaxJsonInputBytes, "the gate file"),
+                    path, scene_names);
 }
 
 }  // namespace shadeproof::harness

@@ -2,33 +2,20 @@
 #include "shadeproof/harness/io_util.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace shadeproof::harness {
 
 void write_text_file(const std::string& path, std::string_view text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!out) throw model::IoError(path + ": cannot write");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw model::IoError(path + ": cannot write: " + error.message());
+  model::write_output_file(path, text);
 }
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw model::IoError(path + ": cannot read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return model::read_input_file(path, model::kMaxSummaryBytes, "file");
 }
 
 std::string xml_escape(std::string_view text) {

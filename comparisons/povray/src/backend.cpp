@@ -1,7 +1,8 @@
 // available, render, run_sdl: the POV-Ray process around the exported SDL.
 #include "mapping.hpp"
-#include "process.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/interrupt.hpp"
+#include "shadeproof/model/process.hpp"
 #include "shadeproof/model/png_io.hpp"
 #include "shadeproof/povray/povray_runner.hpp"
 
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace shadeproof::povray {
@@ -37,6 +39,7 @@ class TempDir {
     if (mkdtemp(pattern.data()) == nullptr)
       throw model::IoError(pattern + ": cannot create a temporary directory");
     path_ = pattern;
+    registered_.emplace(pattern);  // removed if the run is interrupted, kept or not
   }
   ~TempDir() {
     std::error_code ignored;
@@ -50,7 +53,18 @@ class TempDir {
  private:
   fs::path path_;
   bool keep_ = false;
+  std::optional<model::TemporaryPath> registered_;
 };
+
+// POV-Ray runs in its own temporary directory, its output captured there.
+model::ProcessOptions process_options(const fs::path& dir, double time_limit) {
+  model::ProcessOptions o;
+  o.directory = dir.string();
+  o.stdout_path = (dir / "stdout.txt").string();
+  o.stderr_path = (dir / "stderr.txt").string();
+  o.time_limit_seconds = time_limit;
+  return o;
+}
 
 std::string first_line_with(const std::string& text, const std::string& what) {
   std::istringstream in(text);
@@ -136,9 +150,9 @@ bool available(const Options& options, std::string* why) {
     return false;
   };
   TempDir dir;
-  const auto result = detail::run_process({options.executable, "--version"}, dir.path(),
-                                          dir.path() / "stdout.txt", dir.path() / "stderr.txt",
-                                          std::min(options.timeout_seconds, 30.0));
+  const auto result = model::run_process(
+      {options.executable, "--version"},
+      process_options(dir.path(), std::min(options.timeout_seconds, 30.0)));
   if (!result.started) return fail(options.executable + ": " + result.start_error);
   if (result.timed_out) return fail(options.executable + " --version did not finish");
   const std::string text = read_text(dir.path() / "stderr.txt") + read_text(dir.path() / "stdout.txt");
@@ -160,8 +174,7 @@ model::Image run_sdl(const std::string& sdl, int width, int height, OutputFormat
     if (!out) throw model::IoError((dir.path() / "scene.pov").string() + ": cannot write");
   }
   const auto args = povray_arguments(options, width, height, format);
-  const auto result = detail::run_process(args, dir.path(), dir.path() / "stdout.txt",
-                                          dir.path() / "stderr.txt", options.timeout_seconds);
+  const auto result = model::run_process(args, process_options(dir.path(), options.timeout_seconds));
   const std::string err = read_text(dir.path() / "stderr.txt");
   if (log) {
     log->command.clear();

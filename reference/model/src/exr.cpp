@@ -9,6 +9,7 @@
 // (HALF → FLOAT is exact). A, Z and id are read when present; otherwise coverage is 1, depth
 // +inf and id 0. The image is the file's data window (its origin dropped).
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 #include "shadeproof/model/image.hpp"
 
 #include <ImfChannelList.h>
@@ -16,6 +17,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfIO.h>
 #include <ImfStdIO.h>
 #include <ImfStringAttribute.h>
 
@@ -56,9 +58,31 @@ Imf::Slice planar_slice(Imf::PixelType type, const Channel<T>& plane, int width,
                     fill);
 }
 
-std::string temporary_path(const std::string& path) {
-  return path + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-}
+// An input stream over an open FILE*, so that the file OpenEXR reads is the one
+// open_input_file checked (a regular file), not whatever the name means a moment later.
+class FileIStream : public Imf::IStream {
+ public:
+  FileIStream(std::FILE* file, const std::string& path)
+      : Imf::IStream(path.c_str()), file_(file) {}
+  ~FileIStream() override { std::fclose(file_); }
+  bool read(char c[], int n) override {
+    if (std::fread(c, 1, static_cast<std::size_t>(n), file_) != static_cast<std::size_t>(n))
+      throw IoError(std::string(fileName()) + ": unexpected end of file");
+    const int next = std::fgetc(file_);
+    if (next == EOF) return false;
+    std::ungetc(next, file_);
+    return true;
+  }
+  std::uint64_t tellg() override { return static_cast<std::uint64_t>(ftello(file_)); }
+  void seekg(std::uint64_t pos) override {
+    if (fseeko(file_, static_cast<off_t>(pos), SEEK_SET) != 0)
+      throw IoError(std::string(fileName()) + ": cannot seek");
+  }
+  void clear() override { std::clearerr(file_); }
+
+ private:
+  std::FILE* file_;
+};
 
 }  // namespace
 
@@ -79,8 +103,9 @@ void write_exr(const std::string& path, const Image& image) {
     }
   }
 
-  const std::string temporary = temporary_path(path);
   try {
+    OutputFile output(path);
+    const std::string& temporary = output.path();
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
     for (const auto& [key, value] : image.metadata) {
@@ -112,18 +137,16 @@ void write_exr(const std::string& path, const Image& image) {
     stream.flush();
     stream.close();
     if (!stream) throw IoError("writing " + temporary + " failed");
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-      throw IoError("cannot rename " + temporary + " to " + path);
-    }
+    output.commit();
   } catch (const std::exception& e) {
-    std::remove(temporary.c_str());
     throw IoError(path + ": cannot write OpenEXR file: " + e.what());
   }
 }
 
 Image read_exr(const std::string& path) {
   try {
-    Imf::InputFile file(path.c_str());
+    FileIStream stream(open_input_file(path), path);
+    Imf::InputFile file(stream);
     const Imf::Header& header = file.header();
     const Imath::Box2i window = header.dataWindow();
     const long long w = static_cast<long long>(window.max.x) - window.min.x + 1;

@@ -8,9 +8,11 @@
 #include "obj_load.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <Eigen/Geometry>
 #include <tiny_obj_loader.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -134,27 +136,16 @@ ObjScan scan_obj(const std::string& text, const std::string& path) {
   return seen;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 std::string obj_file_problem(const std::string& path) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) return std::strerror(ENOENT);
-  if (std::filesystem::is_directory(status)) return std::strerror(EISDIR);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::strerror(errno != 0 ? errno : EACCES);
+  if (std::string problem = input_file_problem(path); !problem.empty()) return problem;
+  if (access(path.c_str(), R_OK) != 0) return std::strerror(errno);
   return "";
 }
 
 ObjMesh load_obj(const std::string& path) {
-  const std::string text = read_text(path);
+  const std::string text = read_input_file(path, kMaxObjBytes, "OBJ file");
   const ObjScan scan = scan_obj(text, path);
 
   tinyobj::attrib_t attrib;

@@ -6,6 +6,7 @@
 #include "shadeproof/model/png_io.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <png.h>
 #include <unistd.h>
@@ -127,10 +128,7 @@ bool encode_png(std::FILE* file, int width, int height, const std::vector<png_by
 }  // namespace
 
 Image read_png(const std::string& path, PngEncoding encoding) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    throw IoError(path + ": cannot open PNG file: " + std::strerror(errno));
-  }
+  std::FILE* file = open_input_file(path);
   png_byte signature[8] = {};
   const bool is_png = std::fread(signature, 1, 8, file) == 8 && png_sig_cmp(signature, 0, 8) == 0;
   std::rewind(file);
@@ -182,7 +180,8 @@ void write_rgb8_png(const std::string& path, int width, int height,
     rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(
         rgb.data() + 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(y));
   }
-  const std::string temporary = path + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
+  OutputFile output(path);
+  const std::string& temporary = output.path();
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) {
     throw IoError(path + ": cannot create " + temporary + ": " + std::strerror(errno));
@@ -195,13 +194,9 @@ void write_rgb8_png(const std::string& path, int width, int height,
     problem = std::string("cannot write PNG file: ") + message.text;
   } else if (!closed) {
     problem = "cannot write PNG file: " + std::string(std::strerror(errno));
-  } else if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    problem = "cannot rename " + temporary + " to it: " + std::strerror(errno);
   }
-  if (!problem.empty()) {
-    std::remove(temporary.c_str());
-    throw IoError(path + ": " + problem);
-  }
+  if (!problem.empty()) throw IoError(path + ": " + problem);
+  output.commit();
 }
 
 void write_preview_png(const std::string& path, const Image& image) {

@@ -1,0 +1,36 @@
+// What an interrupted command leaves behind: nothing. The temporary files and directories
+// being written and the process groups of running child programs are registered here; on
+// SIGINT, SIGTERM or SIGHUP the process kills those groups, removes those paths and exits
+// with 128 + the signal number (docs/robustness.md, "Processes").
+#pragma once
+
+#include <string>
+#include <sys/types.h>
+
+namespace shadeproof::model {
+
+// Called once, first thing in main(), before any thread starts: blocks the three signals in
+// every thread and leaves their handling to one thread that waits for them. Without it (a
+// library user, a unit test) signals keep their default action and nothing is cleaned up.
+void handle_interrupts();
+
+// A path removed (recursively) if the process is interrupted while the object lives. The
+// destructor only unregisters: removing it otherwise is the owner's business.
+class TemporaryPath {
+ public:
+  explicit TemporaryPath(std::string path);
+  ~TemporaryPath();
+  TemporaryPath(const TemporaryPath&) = delete;
+  TemporaryPath& operator=(const TemporaryPath&) = delete;
+
+ private:
+  std::string path_;
+};
+
+// Runs `start` (which creates a child in its own process group and returns its id, or -1)
+// with the registry locked, so that an interrupt either comes before the child exists or
+// finds it registered. The group is killed on interrupt until forget_child_group(id).
+pid_t start_child_group(pid_t (*start)(void*), void* context);
+void forget_child_group(pid_t group);
+
+}  // namespace shadeproof::model

@@ -1,0 +1,82 @@
+// Interrupt handling (interrupt.hpp): one thread waits for the signals the others block, so
+// the cleanup runs in an ordinary context (a mutex, std::filesystem) rather than a handler.
+#include "shadeproof/model/interrupt.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace shadeproof::model {
+namespace {
+
+struct Registry {
+  std::mutex mutex;
+  std::multiset<std::string> paths;
+  std::set<pid_t> groups;
+};
+
+Registry& registry() {
+  static Registry* instance = new Registry;  // never destroyed: the waiter may outlive main
+  return *instance;
+}
+
+sigset_t interrupt_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  return set;
+}
+
+[[noreturn]] void wait_and_clean_up(sigset_t set) {
+  int signal_number = SIGTERM;
+  while (sigwait(&set, &signal_number) != 0) {
+  }
+  Registry& r = registry();
+  r.mutex.lock();  // held until _exit: nothing new is started or registered meanwhile
+  for (pid_t group : r.groups) kill(-group, SIGKILL);
+  for (const std::string& path : r.paths) {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  _exit(128 + signal_number);
+}
+
+}  // namespace
+
+void handle_interrupts() {
+  const sigset_t set = interrupt_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread(wait_and_clean_up, set).detach();
+}
+
+TemporaryPath::TemporaryPath(std::string path) : path_(std::move(path)) {
+  const std::lock_guard lock(registry().mutex);
+  registry().paths.insert(path_);
+}
+
+TemporaryPath::~TemporaryPath() {
+  const std::lock_guard lock(registry().mutex);
+  const auto it = registry().paths.find(path_);
+  if (it != registry().paths.end()) registry().paths.erase(it);
+}
+
+pid_t start_child_group(pid_t (*start)(void*), void* context) {
+  const std::lock_guard lock(registry().mutex);
+  const pid_t group = start(context);
+  if (group > 0) registry().groups.insert(group);
+  return group;
+}
+
+void forget_child_group(pid_t group) {
+  const std::lock_guard lock(registry().mutex);
+  registry().groups.erase(group);
+}
+
+}  // namespace shadeproof::model
