@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the OBJ meshes of the standard scene suite into comparisons/meshes/.
+"""Writes the OBJ meshes of the standard scene suite into comparisons/scenes/meshes/.
 
     python3 tools/make_mesh.py [OUTPUT_DIR]
 
@@ -236,7 +236,7 @@ def needle_strip(width=2.4, height=2.5, needles=600, bend_radius=2.0):
 
 def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "comparisons", "meshes")
+    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "comparisons", "scenes", "meshes")
     os.makedirs(out, exist_ok=True)
 
     pos, nor, tri = torus_knot()

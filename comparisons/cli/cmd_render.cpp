@@ -42,6 +42,7 @@ struct RenderArgs {
   std::uint64_t max_pixels = model::LoadOptions{}.max_pixels;
   std::string povray = "povray";
   double timeout = 120.0;
+  std::string confine;
   bool quiet = false;
 };
 
@@ -207,8 +208,10 @@ int run_render(const RenderArgs& args, CLI::App& command) {
 
   model::LoadOptions load_options;
   load_options.max_pixels = args.max_pixels;
+  load_options.confine_dir = args.confine;
   model::LoadStats stats;
   const model::Scene scene = model::load_scene(args.scene_path, load_options, &stats);
+  check_output_file("-o", args.output, stats.files, ".exr");  // and its OBJ files
   if (stats.zero_area_triangles > 0 && !args.quiet) {
     std::cerr << "load: " << stats.zero_area_triangles
               << " zero-area triangles skipped in the scene's meshes\n";
@@ -312,6 +315,10 @@ Runner setup(CLI::App& app) {
                    "Refuse scenes with more pixels than this (width × height)")
       ->check(kCount)
       ->capture_default_str();
+  command
+      ->add_option("--confine", args->confine,
+                   "Refuse OBJ paths that lead outside this folder (symbolic links resolved)")
+      ->check(CLI::ExistingDirectory);
   command->add_flag("-q,--quiet", args->quiet, "Print only errors");
   return [args, command] { return run_render(*args, *command); };
 }

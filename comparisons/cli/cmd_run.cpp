@@ -113,6 +113,8 @@ Runner setup(CLI::App& app) {
                       "Take reference renders from this earlier run's --out (kept with "
                       "--keep-images) when of the same scene file and configuration")
       ->check(CLI::ExistingDirectory);
+  command->add_flag("--allow-outside-paths", o.allow_outside_paths,
+                    "Let scenes read OBJ files outside the suite folder (refused by default)");
   command->add_flag("--no-plot", args->no_plot, "Skip the error-versus-time plots");
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   return [args] { return run(*args); };

@@ -2,6 +2,7 @@
 #include "shadeproof/harness/configuration.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -28,7 +29,9 @@ std::optional<int> reference_bits(const std::string& name) {
 
 bool is_command_name(const std::string& name) {
   if (name == "cmd") return true;
-  if (name.rfind("cmd-", 0) != 0 || name.size() == 4) return false;
+  // Bounded: the name becomes file names (NAME.exr, A--B.heat.png) in the scene's folder.
+  if (name.rfind("cmd-", 0) != 0 || name.size() == 4 || name.size() > model::kMaxNameBytes)
+    return false;
   return std::all_of(name.begin() + 4, name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
@@ -104,7 +107,8 @@ Configuration command_backend(const std::string& value) {
   if (spec.rfind("cmd:", 0) != 0 || !is_command_name(c.name)) {
     throw model::InputError("--backend", value,
                             "expected 'cmd:PROGRAM ARGS {scene} {out}' or "
-                            "'NAME=cmd:…' (NAME of a-z, 0-9, _ and -)");
+                            "'NAME=cmd:…' (NAME of a-z, 0-9, _ and -, at most " +
+                                std::to_string(model::kMaxNameBytes - 4) + " of them)");
   }
   c.command = spec.substr(4);
   if (c.command.find("{scene}") == std::string::npos ||

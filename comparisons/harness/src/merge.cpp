@@ -6,6 +6,7 @@
 #include "shadeproof/harness/runner.hpp"
 #include "shadeproof/harness/summary_json.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -68,12 +69,16 @@ Summary merge_summaries(const std::vector<Summary>& shards, const std::vector<st
 
 int merge_reports(const std::vector<std::string>& dirs, const std::string& out_dir, bool plot) {
   std::vector<Summary> shards;
-  std::error_code error;
   for (const std::string& dir : dirs) {
-    if (fs::exists(out_dir, error) && fs::equivalent(dir, out_dir, error)) {
-      throw model::InputError("--out", out_dir, "must not be one of the shard directories");
+    // By identity, both ways: the merged report writes into OUT and OUT/scenes/.
+    if (model::is_within(out_dir, dir) || model::is_within(dir, out_dir)) {
+      throw model::InputError("--out", out_dir,
+                              "must not be, contain or lie inside the shard directory " + dir);
     }
     shards.push_back(read_summary(summary_path(dir)));
+    check_shard_summary(shards.back(), summary_path(dir));
+    for (const SceneRecord& scene : shards.back().scenes)
+      check_scene_folder((fs::path(dir) / scene_folder(scene.name)).string());
   }
   Summary merged = merge_summaries(shards, dirs);
   create_output_directory(out_dir);

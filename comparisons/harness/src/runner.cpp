@@ -13,6 +13,7 @@
 #include "shadeproof/harness/reuse.hpp"
 #include "shadeproof/harness/suite.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 #include "shadeproof/model/png_io.hpp"
 #include "shadeproof/model/scene_io.hpp"
 
@@ -283,6 +284,25 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
   return scene;
 }
 
+// --out and the suite never overlap in a way that could overwrite an input: --out is not the
+// suite folder and does not contain it, and no file the run reads lies inside --out
+// (compared by file identity, so no spelling of a path gets around it).
+void check_out_dir(const std::string& out_dir, const std::string& suite_dir,
+                   const std::vector<std::string>& inputs) {
+  if (model::is_within(suite_dir, out_dir)) {
+    throw model::InputError("--out", out_dir,
+                            "is or contains the suite folder " + suite_dir +
+                                " (its reports would overwrite the suite's files)");
+  }
+  for (const std::string& input : inputs) {
+    if (model::is_within(input, out_dir)) {
+      throw model::InputError("--out", out_dir,
+                              "contains " + input + ", an input of the run (it could be "
+                              "overwritten)");
+    }
+  }
+}
+
 }  // namespace
 
 std::string scene_folder(const std::string& scene) { return "scenes/" + scene; }
@@ -306,8 +326,16 @@ int run_suite(const RunOptions& options) {
   }
   const std::vector<SuiteScene> scenes = shard_scenes(suite.scenes, shard);
   // Every scene of the shard is loaded and validated before anything is rendered.
+  model::LoadOptions load_options;
+  if (!options.allow_outside_paths) load_options.confine_dir = suite.dir;
   std::vector<model::Scene> loaded;
-  for (const SuiteScene& s : scenes) loaded.push_back(model::load_scene(s.path));
+  std::vector<std::string> inputs{suite.gate_path};
+  for (const SuiteScene& s : scenes) {
+    model::LoadStats stats;
+    loaded.push_back(model::load_scene(s.path, load_options, &stats));
+    inputs.insert(inputs.end(), stats.files.begin(), stats.files.end());
+  }
+  check_out_dir(options.out_dir, suite.dir, inputs);
 
   create_output_directory(options.out_dir);
 

@@ -2,6 +2,7 @@
 #include "shadeproof/harness/suite.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -19,15 +20,26 @@ Suite discover_suite(const std::string& dir, const std::string& gate_path) {
   Suite suite;
   suite.dir = dir;
   suite.gate_path = gate_path.empty() ? (fs::path(dir) / "gate.json").string() : gate_path;
-  if (!fs::is_regular_file(suite.gate_path, error)) {
+  if (const std::string problem = model::input_file_problem(suite.gate_path); !problem.empty()) {
     throw model::InputError(suite.gate_path, "",
-                            "no gate file (a suite needs one: docs/harness.md)");
+                            "no gate file: " + problem + " (a suite needs one: docs/harness.md)");
   }
   const fs::path gate = fs::weakly_canonical(suite.gate_path, error);
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (!entry.is_regular_file() || entry.path().extension() != ".json") continue;
+    if (entry.path().extension() != ".json") continue;
     if (fs::weakly_canonical(entry.path(), error) == gate) continue;
-    suite.scenes.push_back({entry.path().stem().string(), entry.path().string()});
+    const std::string path = entry.path().string();
+    // A scene that cannot be read fails the run: a gate passing with fewer scenes is no pass.
+    if (const std::string problem = model::input_file_problem(path); !problem.empty()) {
+      throw model::InputError(path, "", "cannot read scene file: " + problem +
+                                            " (every *.json in a suite is a scene)");
+    }
+    const std::string name = entry.path().stem().string();
+    if (const std::string problem = model::file_name_problem(name); !problem.empty()) {
+      throw model::InputError(path, "", "the scene name '" + name + "' (the file name without "
+                                        ".json) cannot name its output folder: " + problem);
+    }
+    suite.scenes.push_back({name, path});
   }
   if (suite.scenes.empty()) throw model::InputError(dir, "", "no scene files (*.json)");
   std::sort(suite.scenes.begin(), suite.scenes.end(),

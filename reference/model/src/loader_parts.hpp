@@ -15,10 +15,10 @@ Environment read_environment(const JsonField& environment);
 Light read_light(const JsonField& light);
 // The "materials" object, in the order nlohmann iterates it (sorted by name).
 std::vector<Material> read_materials(const JsonField& materials);
-// Object i of "objects"; `base_dir` resolves OBJ paths.
+// Object i of "objects"; `base_dir` resolves OBJ paths, options.confine_dir confines them.
 Object read_object(const JsonField& object, std::size_t index,
                    const std::vector<Material>& materials, const std::string& base_dir,
-                   LoadStats& stats);
+                   const LoadOptions& options, LoadStats& stats);
 // An object's "transform": world = T·R·S·object, or an explicit affine matrix.
 Mat4 read_transform(const JsonField& transform);
 

@@ -1,6 +1,7 @@
 // The "objects" entries of scene.json and their shapes (docs/scene-format.md#objects).
 #include "loader_parts.hpp"
 #include "obj_load.hpp"
+#include "shadeproof/model/files.hpp"
 #include "shadeproof/model/primitives.hpp"
 
 #include <filesystem>
@@ -39,7 +40,8 @@ constexpr int kMaxSegments = 1 << 16;
 
 // Fills object.mesh (or the analytic sphere) from "shape"; returns its type.
 ShapeType read_shape(const JsonField& field, Object& object, const std::string& base_dir,
-                     bool want_file_normals, const JsonField& normals_field, LoadStats& stats) {
+                     bool want_file_normals, const JsonField& normals_field,
+                     const LoadOptions& options, LoadStats& stats) {
   if (!field.value().is_object()) field.fail("expected an object, got " + json_kind(field.value()));
   const auto type = static_cast<ShapeType>(field.required("type").choice(
       {kShapeTypes[0], kShapeTypes[1], kShapeTypes[2], kShapeTypes[3], kShapeTypes[4], kShapeTypes[5]}));
@@ -49,8 +51,12 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
       const JsonField path_field = field.required("path");
       const std::string relative = path_field.string();
       const std::string path = (std::filesystem::path(base_dir) / relative).string();
+      if (!options.confine_dir.empty() && !is_within(path, options.confine_dir))
+        path_field.fail("OBJ file '" + path + "' is outside " + options.confine_dir +
+                        " (paths are confined to it; docs/scene-format.md#obj-paths)");
       if (const std::string problem = obj_file_problem(path); !problem.empty())
         path_field.fail("cannot read OBJ file '" + path + "': " + problem);
+      stats.files.push_back(path);
       ObjMesh obj = load_obj(path);
       if (want_file_normals && obj.first_line_without_normals != 0)
         normals_field.fail("\"file\" needs a normal on every face vertex, but '" + path +
@@ -109,7 +115,7 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
 
 Object read_object(const JsonField& field, std::size_t index,
                    const std::vector<Material>& materials, const std::string& base_dir,
-                   LoadStats& stats) {
+                   const LoadOptions& options, LoadStats& stats) {
   field.expect_object({"name", "shape", "material", "transform", "shading", "normals",
                        "vertex_weighting", "interpolation", "cull"});
   Object object;
@@ -142,7 +148,8 @@ Object read_object(const JsonField& field, std::size_t index,
   if (object.normals == NormalSource::file && !is_obj)
     normals.fail("\"file\" needs an \"obj\" shape with normals");
 
-  read_shape(shape, object, base_dir, object.normals == NormalSource::file, normals, stats);
+  read_shape(shape, object, base_dir, object.normals == NormalSource::file, normals, options,
+             stats);
 
   if (object.kind == ObjectKind::sphere || is_sphere) {
     if (const auto t = field.find("transform"))

@@ -1,6 +1,7 @@
 // scene.json → Scene (scene_io.hpp): the top level, the camera and the environment.
 #include "json_parse.hpp"
 #include "loader_parts.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <Eigen/Geometry>
 
@@ -99,7 +100,7 @@ Scene read_scene(const JsonField& root, const std::string& path, const std::stri
   if (n == 0) objects.fail("must hold at least one object");
   for (std::size_t i = 0; i < n; ++i)
     scene.objects.push_back(
-        read_object(objects.element(i), i, scene.materials, base_dir, stats));
+        read_object(objects.element(i), i, scene.materials, base_dir, options, stats));
   return scene;
 }
 
@@ -111,21 +112,15 @@ Scene parse_scene(const std::string& json_text, const std::string& path_for_mess
   LoadStats local;
   Scene scene = detail::read_scene(detail::JsonField(document, "", path_for_messages),
                                    path_for_messages, base_dir, options, local);
+  local.files.insert(local.files.begin(), path_for_messages);
   if (stats) *stats = local;
   return scene;
 }
 
 Scene load_scene(const std::string& path, const LoadOptions& options, LoadStats* stats) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, "", "cannot read scene file: " + std::string(std::strerror(EISDIR)));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read scene file: " + std::string(std::strerror(errno)));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read scene file: " + std::string(std::strerror(errno)));
+  const std::string text = read_input_file(path, kMaxJsonInputBytes, "scene file");
   const std::string base_dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text.str(), path, base_dir.empty() ? "." : base_dir, options, stats);
+  return parse_scene(text, path, base_dir.empty() ? "." : base_dir, options, stats);
 }
 
 }  // namespace shadeproof::model

@@ -26,6 +26,8 @@ struct RunOptions {
   // same scene file content and configuration (reuse.hpp), instead of rendering them.
   std::string reuse_dir;
   bool plot = true;                      // run reports/tools/plot_error_time.py
+  // --allow-outside-paths: OBJ paths may lead outside the suite folder (by default refused).
+  bool allow_outside_paths = false;
   bool progress = true;                  // progress lines on stderr
 };
 

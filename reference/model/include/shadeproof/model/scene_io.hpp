@@ -5,16 +5,21 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace shadeproof::model {
 
 struct LoadOptions {
   // Refuse scenes with more pixels than this (width·height).
   std::uint64_t max_pixels = 16ull * 1024 * 1024;
+  // When not empty: OBJ paths must lead to a file inside this folder (symbolic links
+  // resolved), or the scene is refused at /objects/N/shape/path. Empty: followed anywhere.
+  std::string confine_dir;
 };
 
 struct LoadStats {
   std::uint64_t zero_area_triangles = 0;  // skipped at load (degenerate in object space)
+  std::vector<std::string> files;         // every file read: the scene, then its OBJ files
 };
 
 // Loads, tessellates and validates everything (OBJ files included) before returning; throws
