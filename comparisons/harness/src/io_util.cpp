@@ -39,6 +39,30 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
+std::string markdown_escape(std::string_view text) {
+  auto alnum = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  };
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool intraword = i > 0 && i + 1 < text.size() && alnum(text[i - 1]) && alnum(text[i + 1]);
+    if (c == '\n' || c == '\r') {
+      out += ' ';
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += "\xEF\xBF\xBD";
+    } else if (std::string_view("\\`*[]<>|&!#~").find(c) != std::string_view::npos ||
+               (c == '_' && !intraword)) {
+      out += '\\';
+      out += c;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 void create_output_directory(const std::string& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);

@@ -15,12 +15,9 @@ std::string metric(const Metrics& m, const char* key) {
   return it == m.end() ? "–" : format_short(it->second);
 }
 
-// '|' would end a table cell.
-std::string cell(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
-  return out;
-}
+// A name or message in a table cell or heading: no Markdown of its own ('|' would end the
+// cell, '[x](…)' make a link, '<' start HTML).
+std::string cell(const std::string& text) { return markdown_escape(text); }
 
 // Verdicts per kind of pair ("fast-accurate vs reference-f32in", "povray vs
 // reference-raycast", …), so each backend's results stand beside the others'; a skipped
@@ -111,7 +108,7 @@ void renders_rows(std::ostringstream& out, const SceneRecord& scene, bool with_s
 std::string errors_report(const Summary& s) {
   std::ostringstream out;
   out << "# Error against the truth and run time\n\n"
-      << "Suite " << s.suite << ", truth: the reference at " << s.truth_bits << " bits. "
+      << "Suite " << cell(s.suite) << ", truth: the reference at " << s.truth_bits << " bits. "
       << "Per configuration and scene: the render's median wall-clock time (seconds, scene "
          "loading excluded, on the machine that ran it), and its error against the truth over "
          "the pixels both cover: the largest absolute difference, the largest distance in "
@@ -162,7 +159,7 @@ std::string errors_report(const Summary& s) {
 
   out << "\n## Every scene\n";
   for (const SceneRecord& scene : s.scenes) {
-    out << "\n### " << scene.name << "\n\n" << scene.file << ", " << scene.width << "×"
+    out << "\n### " << cell(scene.name) << "\n\n" << cell(scene.file) << ", " << scene.width << "×"
         << scene.height << "\n\n";
     if (!scene.error.empty()) {
       out << "Not loaded: " << cell(scene.error) << "\n";
@@ -194,7 +191,7 @@ std::string markdown_report(const Summary& s) {
   std::ostringstream out;
   out << "## shadeproof: " << (s.exit_code == 0 ? "gate passed" : "**gate FAILED**") << "\n\n";
   out << totals_line(s) << ".";
-  if (!s.shard.empty()) out << " Shard " << s.shard << ".";
+  if (!s.shard.empty()) out << " Shard " << cell(s.shard) << ".";
   if (!s.merged_from.empty()) out << " Merged from " << s.merged_from.size() << " shards.";
   out << " Truth: the reference at " << s.truth_bits << " bits.\n\n";
   out << pairs_table(s);
@@ -235,7 +232,7 @@ std::string markdown_report(const Summary& s) {
         << rows.str();
     if (unlisted > 0) out << "\n… and " << unlisted << " more failures (report.html).\n";
   }
-  if (!s.plot_message.empty()) out << "\nNo error-versus-time plot: " << s.plot_message << "\n";
+  if (!s.plot_message.empty()) out << "\nNo error-versus-time plot: " << cell(s.plot_message) << "\n";
   out << "\nDetails: report.html, summary.json, junit.xml.\n";
   return out.str();
 }

@@ -19,6 +19,11 @@ void create_output_directory(const std::string& dir);
 // XML 1.0 forbids (control characters other than tab, newline, return) become U+FFFD.
 std::string xml_escape(std::string_view text);
 
+// Text that Markdown shows as it is, in a table cell or a heading: \ ` * [ ] < > | & ! # ~
+// and an '_' not between two letters or digits (snake_case stays as it is) are
+// backslash-escaped; a newline becomes a space and other control characters U+FFFD.
+std::string markdown_escape(std::string_view text);
+
 // At most `bytes` bytes of UTF-8 text, cut before a character that would not fit whole (a
 // byte cut could split a multi-byte character such as '·' and leave invalid UTF-8).
 std::string utf8_prefix(std::string_view text, std::size_t bytes);
