@@ -57,6 +57,7 @@ TEST_P(CliInterrupt, KillsTheRendererAndLeavesNoTemporaryFiles) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     setenv("TMPDIR", tmp.c_str(), 1);
+    signal(signal_number, SIG_DFL);  // not ignored, even when the tests run as a background job
     const std::string suite_arg = suite.string(), out_arg = (dir / "out").string();
     execl(SHADEPROOF_CLI, SHADEPROOF_CLI, "run", "-q", "--no-plot", "--backends", "truth",
           "--backend", backend.c_str(), "--suite", suite_arg.c_str(), "--out", out_arg.c_str(),

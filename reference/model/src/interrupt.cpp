@@ -25,12 +25,17 @@ Registry& registry() {
   return *instance;
 }
 
+sigset_t handled_signals;  // written once by handle_interrupts, before any thread starts
+
+// SIGINT, SIGTERM and SIGHUP, but not one this process was started ignoring (a background job
+// of a script ignores SIGINT, nohup SIGHUP): that one stays ignored.
 sigset_t interrupt_signals() {
   sigset_t set;
   sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGHUP);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction current;
+    if (sigaction(s, nullptr, &current) == 0 && current.sa_handler != SIG_IGN) sigaddset(&set, s);
+  }
   return set;
 }
 
@@ -52,6 +57,7 @@ sigset_t interrupt_signals() {
 
 void handle_interrupts() {
   const sigset_t set = interrupt_signals();
+  handled_signals = set;
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread(wait_and_clean_up, set).detach();
 }
@@ -73,6 +79,8 @@ pid_t start_child_group(pid_t (*start)(void*), void* context) {
   if (group > 0) registry().groups.insert(group);
   return group;
 }
+
+const sigset_t& interrupt_signal_set() { return handled_signals; }
 
 void forget_child_group(pid_t group) {
   const std::lock_guard lock(registry().mutex);

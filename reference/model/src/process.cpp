@@ -20,17 +20,19 @@ struct Launch {
   std::vector<char*> argv;
   const ProcessOptions* options;
   int report_fd;  // the write end of the close-on-exec pipe
+  const sigset_t* handled;  // the signals to give back to the program
 };
 
 // In the child, between fork and exec: only async-signal-safe calls. A failure is reported
 // through the close-on-exec pipe as errno, then _exit.
 [[noreturn]] void child(const Launch& launch) {
   setpgid(0, 0);
-  // The parent blocks the interrupt signals (interrupt.hpp); the program gets them back.
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
-  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) signal(s, SIG_DFL);
+  // The parent blocks the interrupt signals it handles (interrupt.hpp); the program gets
+  // them back with their default action (its mask otherwise as ours, usually empty).
+  const sigset_t& handled = *launch.handled;
+  sigprocmask(SIG_UNBLOCK, &handled, nullptr);
+  for (int s : {SIGINT, SIGTERM, SIGHUP})
+    if (sigismember(&handled, s) == 1) signal(s, SIG_DFL);
   const ProcessOptions& o = *launch.options;
   int error = 0;
   const int in = open("/dev/null", O_RDONLY);
@@ -59,7 +61,7 @@ pid_t fork_child(void* context) {
 
 ProcessResult run_process(const std::vector<std::string>& args, const ProcessOptions& options) {
   ProcessResult result;
-  Launch launch{{}, &options, -1};
+  Launch launch{{}, &options, -1, &interrupt_signal_set()};
   for (const auto& a : args) launch.argv.push_back(const_cast<char*>(a.c_str()));
   launch.argv.push_back(nullptr);
 

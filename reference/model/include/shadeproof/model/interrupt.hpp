@@ -4,15 +4,20 @@
 // with 128 + the signal number (docs/robustness.md, "Processes").
 #pragma once
 
-#include <string>
+#include <signal.h>
 #include <sys/types.h>
+
+#include <string>
 
 namespace shadeproof::model {
 
 // Called once, first thing in main(), before any thread starts: blocks the three signals in
-// every thread and leaves their handling to one thread that waits for them. Without it (a
-// library user, a unit test) signals keep their default action and nothing is cleaned up.
+// every thread and leaves their handling to one thread that waits for them; a signal the
+// process was started ignoring stays ignored. Without it (a library user, a unit test)
+// signals keep their action and nothing is cleaned up.
 void handle_interrupts();
+// The signals handle_interrupts took over (empty before): a child program gets them back.
+const sigset_t& interrupt_signal_set();
 
 // A path removed (recursively) if the process is interrupted while the object lives. The
 // destructor only unregisters: removing it otherwise is the owner's business.

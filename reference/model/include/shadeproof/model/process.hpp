@@ -24,8 +24,8 @@ struct ProcessOptions {
 };
 
 // fork/exec `argv` (argv[0] looked up on PATH unless it has a '/') in its own process group,
-// stdin from /dev/null, stdout and stderr into the given files (created 0600), the signal
-// mask and the dispositions of SIGINT/SIGTERM/SIGHUP reset. Waits at most the time limit,
+// stdin from /dev/null, stdout and stderr into the given files (created 0600), the signals
+// this process handles (interrupt.hpp) unblocked and back to their default action. Waits at most the time limit,
 // then kills the whole group (SIGKILL) and reaps it. An interrupt of this process kills the
 // group too (interrupt.hpp).
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options);
