@@ -98,6 +98,7 @@ TEST_F(CliSpecialFiles, DevicesAreWrittenIntoAndNeverReadAsImages) {
 TEST_F(CliSpecialFiles, UnreadableSuiteEntriesFailTheRun) {
   const std::string args = "-q --no-plot --backends truth --suite " + q(suite) + " --out " +
                            q(dir / "out");
+  fs::create_symlink(suite / "gone.json", suite / ".#alpha.json");  // hidden: not a scene
   fs::create_symlink(suite / "gone.json", suite / "dangling.json");
   auto before = snapshot(dir);
   expect_refused(run_shadeproof("run", args), (suite / "dangling.json").string(),

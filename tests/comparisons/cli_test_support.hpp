@@ -33,7 +33,12 @@ inline CliRun run_shadeproof(const std::string& subcommand, const std::string& a
 }
 
 // A path as one shell word.
-inline std::string quote(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+inline std::string quote(const std::filesystem::path& path) {
+  std::string word = "'";  // appended, not "'" + …: GCC 12 warns of a false overlap there
+  word += path.string();
+  word += '\'';
+  return word;
+}
 
 // A gate file with no pair: a suite that only has to load and render.
 inline const char* const kEmptyGate =

@@ -27,6 +27,8 @@ Suite discover_suite(const std::string& dir, const std::string& gate_path) {
   const fs::path gate = fs::weakly_canonical(suite.gate_path, error);
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".json") continue;
+    // Hidden entries are no scenes: editors' lock files (.#a.json, often a dangling link).
+    if (entry.path().filename().string().front() == '.') continue;
     if (fs::weakly_canonical(entry.path(), error) == gate) continue;
     const std::string path = entry.path().string();
     // A scene that cannot be read fails the run: a gate passing with fewer scenes is no pass.
