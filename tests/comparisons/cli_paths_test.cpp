@@ -15,23 +15,13 @@
 namespace {
 
 namespace fs = std::filesystem;
-using shadeproof::test::CliRun;
-using shadeproof::test::run_shadeproof;
-using shadeproof::test::expect_refused;
-using shadeproof::test::kEmptyGate;
-using shadeproof::test::snapshot;
-const auto q = shadeproof::test::quote;
+using namespace shadeproof::test;  // run_shadeproof, expect_refused, snapshot, kEmptyGate
+const auto q = quote;
 using nlohmann::json;
 
 struct CliPaths : ::testing::Test {
   fs::path dir;
-  void SetUp() override {
-    dir = fs::path(::testing::TempDir()) /
-          ("shadeproof_paths_" +
-           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
+  void SetUp() override { dir = fresh_test_dir("shadeproof_paths_"); }
   void write(const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());
     shadeproof::harness::write_text_file(path.string(), text);

@@ -15,21 +15,14 @@
 namespace {
 
 namespace fs = std::filesystem;
-using shadeproof::test::CliRun;
-using shadeproof::test::run_shadeproof;
-using shadeproof::test::expect_refused;
-using shadeproof::test::kEmptyGate;
-using shadeproof::test::snapshot;
-const auto q = shadeproof::test::quote;
+using namespace shadeproof::test;  // run_shadeproof, expect_refused, snapshot, kEmptyGate
+const auto q = quote;
 using nlohmann::json;
 
 struct CliSpecialFiles : ::testing::Test {
   fs::path dir, suite, scene;
   void SetUp() override {
-    dir = fs::path(::testing::TempDir()) /
-          ("shadeproof_special_" +
-           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
+    dir = fresh_test_dir("shadeproof_special_");
     suite = dir / "suite";
     fs::create_directories(suite);
     scene = suite / "alpha.json";

@@ -32,6 +32,16 @@ inline CliRun run_shadeproof(const std::string& subcommand, const std::string& a
   return run;
 }
 
+// A fresh, empty folder for the running test: TempDir/<prefix><test name>.
+inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) /
+      (prefix + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // A path as one shell word.
 inline std::string quote(const std::filesystem::path& path) {
   std::string word = "'";  // appended, not "'" + …: GCC 12 warns of a false overlap there
