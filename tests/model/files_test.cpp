@@ -106,5 +106,20 @@ TEST_F(Files, CharacterDevicesAreWrittenDirectly) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
+// Through a symbolic link the file it names is replaced and the link stays (as /dev/stdout
+// redirected to a file): the temporary file and the probe are beside that file.
+TEST_F(Files, ThroughALinkTheFileItNamesIsReplaced) {
+  fs::create_directories(dir / "real");
+  { std::ofstream(dir / "real" / "out.txt") << "old"; }
+  fs::create_symlink(dir / "real" / "out.txt", dir / "link.txt");
+  EXPECT_EQ(output_file_problem((dir / "link.txt").string()), "");
+  write_output_file((dir / "link.txt").string(), "new");
+  EXPECT_TRUE(fs::is_symlink(dir / "link.txt"));
+  std::ifstream in(dir / "real" / "out.txt");
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "new");
+}
+
 }  // namespace
 }  // namespace shadeproof::model

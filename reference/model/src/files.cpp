@@ -61,6 +61,15 @@ std::string temporary_name(const std::string& target) {
 }
 constexpr std::size_t kTemporarySuffixBytes = 16;  // ".tmp-" and a pid of up to 10 digits
 
+// The file an output named `path` replaces: through a symbolic link to an existing file, the
+// file it names (the link stays; /dev/stdout redirected to a file is that file), else `path`.
+std::string replaced_file(const std::string& path) {
+  std::error_code error;
+  if (!fs::is_symlink(path, error) || !fs::exists(path, error)) return path;
+  const fs::path target = fs::canonical(path, error);
+  return error ? path : target.string();
+}
+
 // The checks of output_file_problem that need no probe; `direct` is set for a device or pipe.
 std::string target_problem(const std::string& path, bool& direct) {
   direct = false;
@@ -76,7 +85,7 @@ std::string target_problem(const std::string& path, bool& direct) {
       return std::string("is ") + kind_of(status.st_mode) +
              " (only regular files, character devices and pipes are written)";
   }
-  const fs::path file(path);
+  const fs::path file(replaced_file(path));
   const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
   if (stat(parent.c_str(), &status) != 0)
     return "directory " + parent.string() + " does not exist";
@@ -171,7 +180,7 @@ std::string output_file_problem(const std::string& path) {
   bool direct = false;
   if (std::string problem = target_problem(path, direct); !problem.empty() || direct)
     return problem;
-  const std::string probe = temporary_name(path);
+  const std::string probe = temporary_name(replaced_file(path));
   const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
   if (fd < 0) return errno == EEXIST ? "" : std::string("cannot be created: ") + std::strerror(errno);
   close(fd);
@@ -182,10 +191,7 @@ std::string output_file_problem(const std::string& path) {
 OutputFile::OutputFile(std::string target) : target_(std::move(target)) {
   if (std::string problem = target_problem(target_, direct_); !problem.empty())
     throw IoError(target_ + ": cannot write: " + problem);
-  std::error_code error;
-  // Through a symbolic link, the file it names is replaced, not the link.
-  if (!direct_ && fs::is_symlink(target_, error) && fs::exists(target_, error))
-    target_ = fs::canonical(target_, error).string();
+  if (!direct_) target_ = replaced_file(target_);
   write_path_ = direct_ ? target_ : temporary_name(target_);
   if (!direct_) registered_ = std::make_unique<TemporaryPath>(write_path_);
 }
