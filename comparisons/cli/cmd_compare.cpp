@@ -49,8 +49,7 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   for (const Output& o : {Output{"--json", &args.json, ""}, Output{"-o", &args.diff, ".exr"},
                           Output{"--heatmap", &args.heatmap, ".png"},
                           Output{"--mask", &args.mask, ".png"}}) {
-    // Given, even as "": checked (an empty path is refused, never taken as "not given").
-    if (command.count(o.option) > 0 || !o.path->empty())
+    if (output_given(command, o.option, *o.path))
       check_output_file(o.option, *o.path, {args.a, args.b}, o.extension);
   }
   const model::Image a = compare::read_image(args.a, encoding);

@@ -49,7 +49,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   model::write_output_file(path.string(), text);
 }
 
-int run(const FormulasArgs& args) {
+int run(const FormulasArgs& args, const CLI::App& command) {
   formulas_report::Options options = args.options;
   options.timing = !args.no_timing;
   const std::vector<std::string> known = formulas_report::formula_names();
@@ -63,6 +63,7 @@ int run(const FormulasArgs& args) {
   if (args.contracts) return check_contracts(options);
   // Where the results go is checked before the measurements run (--out first: --json may
   // name a file in it).
+  if (output_given(command, "--out", args.out)) check_output_dir("--out", args.out);
   if (!args.out.empty()) {
     std::error_code error;
     std::filesystem::create_directories(args.out, error);
@@ -72,7 +73,7 @@ int run(const FormulasArgs& args) {
                                   (error ? error.message() : std::string("not a directory")));
     }
   }
-  if (!args.json.empty()) check_output_file("--json", args.json);
+  if (output_given(command, "--json", args.json)) check_output_file("--json", args.json);
   const formulas_report::Report report = formulas_report::run(options);
   const std::string json = formulas_report::to_json(report).dump(1) + "\n";
   if (!args.json.empty()) write_file(args.json, json);
@@ -108,7 +109,7 @@ Runner setup(CLI::App& app) {
                     "standard output; exit 1 when one does not hold)");
   command->add_flag("--no-plots", args->no_plots,
                     "With --out: skip the plots (reports/tools/plot_formulas.py, matplotlib)");
-  return [args] { return run(*args); };
+  return [args, command] { return run(*args, *command); };
 }
 
 #else

@@ -34,6 +34,7 @@ Runner setup(CLI::App& app) {
   command->add_flag("--no-plot", args->no_plot, "Skip the error-versus-time plots");
   command->add_flag("-q,--quiet", args->quiet, "No summary line on stderr");
   return [args] {
+    check_output_dir("--out", args->out);
     const int code = harness::merge_reports(args->merge, args->out, !args->no_plot);
     if (!args->quiet) print_outcome(code, args->out);
     return code;

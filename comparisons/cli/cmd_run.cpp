@@ -50,6 +50,7 @@ struct RunArgs {
 };
 
 int run(RunArgs& args) {
+  check_output_dir("--out", args.options.out_dir);
   args.options.backends = split_list(args.backends);
   for (const std::string& value : args.require) {
     for (const std::string& name : split_list(value)) args.options.require.push_back(name);

@@ -72,4 +72,15 @@ void check_output_file(const std::string& option, const std::string& path,
   }
 }
 
+bool output_given(const CLI::App& command, const std::string& option, const std::string& path) {
+  return command.count(option) > 0 || !path.empty();
+}
+
+void check_output_dir(const std::string& option, const std::string& path) {
+  if (path.empty()) throw model::InputError(option, path, "empty path");
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_directory(path, error))
+    throw model::InputError(option, path, "exists and is not a directory");
+}
+
 }  // namespace shadeproof::cli

@@ -40,4 +40,12 @@ void check_output_file(const std::string& option, const std::string& path,
                        const std::vector<std::string>& inputs = {},
                        const std::string& extension = {});
 
+// Whether an optional output was asked for: the option given, even as "" (an empty path is
+// then refused by the checks, never taken for "not given"), or a non-empty value.
+bool output_given(const CLI::App& command, const std::string& option, const std::string& path);
+
+// Refuses an output folder that cannot be one: an empty path, or an existing file that is no
+// directory. Throws model::InputError(option, path, problem).
+void check_output_dir(const std::string& option, const std::string& path);
+
 }  // namespace shadeproof::cli

@@ -105,7 +105,8 @@ TEST_F(CliSpecialFiles, UnreadableSuiteEntriesFailTheRun) {
 }
 
 // Output names that cannot be created are refused with the other output checks, before the
-// scene is rendered: a name too long for its temporary file, an empty path.
+// scene is rendered: a name too long for its temporary file, an empty path (a file or a
+// folder, given as '' is refused, never taken for "not given").
 TEST_F(CliSpecialFiles, UnusableOutputNamesAreRefusedUpFront) {
   const auto before = snapshot(dir);
   const std::string long_name = (dir / (std::string(250, 'n') + ".exr")).string();
@@ -114,6 +115,11 @@ TEST_F(CliSpecialFiles, UnusableOutputNamesAreRefusedUpFront) {
   expect_refused(run_shadeproof("compare", q(scene) + " " + q(scene) + " --json ''"), "--json",
                  "empty path");
   expect_refused(run_shadeproof("render", q(scene) + " -o ''"), "-o", "empty path");
+  expect_refused(run_shadeproof("formulas", "--samples 1 --json ''"), "--json", "empty path");
+  expect_refused(run_shadeproof("formulas", "--samples 1 --out ''"), "--out", "empty path");
+  expect_refused(run_shadeproof("run", "--suite " + q(suite) + " --out ''"), "--out", "empty path");
+  expect_refused(run_shadeproof("report", "--merge " + q(suite) + " --out ''"), "--out",
+                 "empty path");
   EXPECT_EQ(snapshot(dir), before);
 }
 
