@@ -103,7 +103,8 @@ TEST_F(CliPaths, NoOutputOverwritesAnInput) {
                  "-o", "is the input " + (dir / "mesh.obj").string());
   EXPECT_EQ(snapshot(dir), before);
 
-  // run --out: the suite folder, a folder holding it, or one holding the gate file it reads.
+  // run --out: the suite folder, a folder holding it, one holding the gate file it reads, the
+  // --reuse folder.
   const fs::path suite = dir / "suite";
   write(suite / "alpha.json", shadeproof::harness::testing::tiny_scene("alpha", "flat", false));
   write(suite / "gate.json", kEmptyGate);
@@ -115,7 +116,9 @@ TEST_F(CliPaths, NoOutputOverwritesAnInput) {
        {"--suite " + q(suite) + " --out " + q(suite), "--suite " + q(suite) + " --out " + q(suite / "."),
         "--suite " + q(suite) + " --out " + q(dir),
         "--suite " + q(gateless) + " --out " + q(dir / "outside") + " --gate " +
-            q(dir / "outside" / "gate.json")}) {
+            q(dir / "outside" / "gate.json"),
+        "--suite " + q(suite) + " --out " + q(dir / "outside") + " --reuse " +
+            q(dir / "outside" / ".")}) {
     const CliRun run = run_shadeproof("run", "-q --no-plot --backends truth " + extra);
     expect_refused(run, "--out", "");
     EXPECT_EQ(snapshot(dir), before) << extra;

@@ -285,10 +285,16 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
 }
 
 // --out and the suite never overlap in a way that could overwrite an input: --out is not the
-// suite folder and does not contain it, and no file the run reads lies inside --out
-// (compared by file identity, so no spelling of a path gets around it).
+// suite folder and does not contain it, no file the run reads lies inside --out, and --out is
+// not the --reuse folder, whose kept renders it would replace (compared by file identity, so
+// no spelling of a path gets around it).
 void check_out_dir(const std::string& out_dir, const std::string& suite_dir,
-                   const std::vector<std::string>& inputs) {
+                   const std::vector<std::string>& inputs, const std::string& reuse_dir) {
+  std::error_code error;
+  if (!reuse_dir.empty() && fs::equivalent(reuse_dir, out_dir, error)) {
+    throw model::InputError("--out", out_dir,
+                            "is the --reuse folder (its kept renders are inputs of the run)");
+  }
   if (model::is_within(suite_dir, out_dir)) {
     throw model::InputError("--out", out_dir,
                             "is or contains the suite folder " + suite_dir +
@@ -335,7 +341,7 @@ int run_suite(const RunOptions& options) {
     loaded.push_back(model::load_scene(s.path, load_options, &stats));
     inputs.insert(inputs.end(), stats.files.begin(), stats.files.end());
   }
-  check_out_dir(options.out_dir, suite.dir, inputs);
+  check_out_dir(options.out_dir, suite.dir, inputs, options.reuse_dir);
 
   create_output_directory(options.out_dir);
 
