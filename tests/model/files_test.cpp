@@ -99,6 +99,10 @@ TEST_F(Files, OutputsThatCannotBeWrittenAreRefusedUpFront) {
 // replace the device by a regular file (for root).
 TEST_F(Files, CharacterDevicesAreWrittenDirectly) {
   EXPECT_EQ(output_file_problem("/dev/null"), "");
+  const fs::path fifo = dir / "fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(output_file_problem(fifo.string()), "is a FIFO that no process reads");
+  fs::remove(fifo);
   write_output_file("/dev/null", "discarded\n");
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   write_output_file((dir / "out.txt").string(), "kept\n");

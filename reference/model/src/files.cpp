@@ -79,6 +79,11 @@ std::string target_problem(const std::string& path, bool& direct) {
     if (S_ISDIR(status.st_mode)) return "is a directory (expected a file name)";
     if (S_ISCHR(status.st_mode) || S_ISFIFO(status.st_mode)) {
       direct = true;
+      if (S_ISFIFO(status.st_mode)) {  // with no reader, opening it would block forever
+        const int fd = open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0) return errno == ENXIO ? "is a FIFO that no process reads" : std::strerror(errno);
+        close(fd);
+      }
       return "";
     }
     if (!S_ISREG(status.st_mode))

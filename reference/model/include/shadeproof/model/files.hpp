@@ -49,7 +49,8 @@ std::string file_name_problem(std::string_view name);
 bool is_within(const std::string& path, const std::string& dir);
 
 // Why `path` cannot be an output file, or "": empty, an existing directory or other
-// non-regular file that is neither a character device nor a pipe, a parent that is no
+// non-regular file that is neither a character device nor a pipe, a FIFO no process reads
+// (opening it would block), a parent that is no
 // directory, or a name too long for its temporary file; then a probe: the temporary file is
 // created and removed, so an unwritable directory is found before any work is done.
 std::string output_file_problem(const std::string& path);
