@@ -31,11 +31,21 @@ extern const CLI::Validator kCount;
 extern const CLI::Validator kSeconds;
 
 // Refuses, before any work is done, an output file that cannot be written where it is named:
-// an empty path, an existing directory, a file in a directory that does not exist, one of
-// `inputs` (the same file under any name), or, when `extension` is given (".exr"), a name
-// without it (any case). Throws model::InputError(option, path, problem).
+// one of `inputs` (the same file under any name), what model::output_file_problem refuses
+// (empty, a directory, a socket, a missing directory, a name too long, an unwritable
+// directory), or, when `extension` is given (".exr"), a name without it (any case; a
+// character device or pipe such as /dev/null takes any data). Throws
+// model::InputError(option, path, problem).
 void check_output_file(const std::string& option, const std::string& path,
                        const std::vector<std::string>& inputs = {},
                        const std::string& extension = {});
+
+// Whether an optional output was asked for: the option given, even as "" (an empty path is
+// then refused by the checks, never taken for "not given"), or a non-empty value.
+bool output_given(const CLI::App& command, const std::string& option, const std::string& path);
+
+// Refuses an output folder that cannot be one: an empty path, or an existing file that is no
+// directory. Throws model::InputError(option, path, problem).
+void check_output_dir(const std::string& option, const std::string& path);
 
 }  // namespace shadeproof::cli

@@ -28,7 +28,6 @@ add_custom_command(
 
 set(shadeproof_mesa_sources
   src/backend.cpp
-  src/child.cpp
   src/classify.cpp
   src/faults.cpp
   src/geometry.cpp

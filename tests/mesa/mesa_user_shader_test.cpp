@@ -62,7 +62,7 @@ TEST(MesaUserShader, FilesThatAreNoShaderAreRefused) {
       {"--fragment-shader '" + s.write("nul.frag", std::string("void main() {}\0x", 16)) + "'",
        "a NUL byte"},
       {"--fragment-shader '" + s.write("big.frag", std::string(1 << 21, ' ')) + "'",
-       "larger than 1 MiB"},
+       "more than the 1048576 a GLSL shader may have"},
       {"--vertex-shader '" + good + "'", "a vertex shader needs a fragment shader"},
       {"--fragment-shader '" + good + "' --backend fast", "belong to the mesa backend"},
   };

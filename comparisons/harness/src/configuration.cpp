@@ -2,6 +2,7 @@
 #include "shadeproof/harness/configuration.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -26,9 +27,12 @@ std::optional<int> reference_bits(const std::string& name) {
   return bits;
 }
 
-// "<prefix><NAME>", NAME non-empty of a-z, 0-9, _ and -.
+// "<prefix><NAME>", NAME non-empty of a-z, 0-9, _ and -. Bounded: the name becomes file names
+// (NAME.exr, A--B.heat.png) in the scene's folder.
 bool is_prefixed_name(const std::string& name, std::string_view prefix) {
-  if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) return false;
+  if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() ||
+      name.size() > model::kMaxNameBytes)
+    return false;
   return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end(),
                      [](char c) {
                        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
@@ -145,7 +149,8 @@ Configuration command_backend(const std::string& value) {
   if (spec.rfind("cmd:", 0) != 0 || !is_command_name(c.name)) {
     throw model::InputError("--backend", value,
                             "expected 'cmd:PROGRAM ARGS {scene} {out}' or "
-                            "'NAME=cmd:…' (NAME of a-z, 0-9, _ and -)");
+                            "'NAME=cmd:…' (NAME of a-z, 0-9, _ and -, at most " +
+                                std::to_string(model::kMaxNameBytes - 4) + " of them)");
   }
   c.command = spec.substr(4);
   if (c.command.find("{scene}") == std::string::npos ||

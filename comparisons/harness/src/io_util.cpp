@@ -2,33 +2,20 @@
 #include "shadeproof/harness/io_util.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace shadeproof::harness {
 
 void write_text_file(const std::string& path, std::string_view text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!out) throw model::IoError(path + ": cannot write");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw model::IoError(path + ": cannot write: " + error.message());
+  model::write_output_file(path, text);
 }
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw model::IoError(path + ": cannot read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return model::read_input_file(path, model::kMaxSummaryBytes, "file");
 }
 
 std::string xml_escape(std::string_view text) {
@@ -47,6 +34,30 @@ std::string xml_escape(std::string_view text) {
         } else {
           out += c;
         }
+    }
+  }
+  return out;
+}
+
+std::string markdown_escape(std::string_view text) {
+  auto alnum = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  };
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool intraword = i > 0 && i + 1 < text.size() && alnum(text[i - 1]) && alnum(text[i + 1]);
+    if (c == '\n' || c == '\r') {
+      out += ' ';
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += "\xEF\xBF\xBD";
+    } else if (std::string_view("\\`*[]<>|&!#~").find(c) != std::string_view::npos ||
+               (c == '_' && !intraword)) {
+      out += '\\';
+      out += c;
+    } else {
+      out += c;
     }
   }
   return out;

@@ -3,11 +3,12 @@
 // frame itself is drawn in a child process (child.cpp) with GALLIUM_DRIVER and LP_NUM_THREADS
 // set, which writes its image as EXR (with the log in its metadata) or its refusal as a
 // status file into a private temporary directory.
-#include "child.hpp"
 #include "shadeproof/mesa/faults.hpp"
 #include "gl_frame.hpp"
 #include "shadeproof/mesa/mesa_backend.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/files.hpp"
+#include "shadeproof/model/process.hpp"
 #include "shadeproof/model/temp_dir.hpp"
 
 #include <fstream>
@@ -52,12 +53,12 @@ std::vector<std::string> read_status(const fs::path& directory) {
 // code after writing its result; exceptions are turned into the status file here.
 void run_refusing(Driver driver, int threads, double timeout, const fs::path& directory,
                   const std::function<void()>& work) {
-  std::vector<std::pair<std::string, std::string>> environment = {
-      {"GALLIUM_DRIVER", to_string(driver)}};
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  environment.push_back(
-      {"LP_NUM_THREADS", std::to_string(threads > 0 ? threads : static_cast<int>(cores))});
+  const std::string lp_threads = std::to_string(threads > 0 ? threads : static_cast<int>(cores));
   const auto child = [&]() -> int {
+    // Before the first context: Mesa reads both once per process.
+    setenv("GALLIUM_DRIVER", to_string(driver), 1);
+    setenv("LP_NUM_THREADS", lp_threads.c_str(), 1);
     try {
       work();
       return kChildOk;
@@ -72,13 +73,17 @@ void run_refusing(Driver driver, int threads, double timeout, const fs::path& di
     }
     return kChildRefused;
   };
-  const detail::ChildResult result =
-      detail::run_in_child(child, environment, directory.string(), timeout);
+  model::ProcessOptions process;
+  process.directory = directory.string();
+  process.stdout_path = (directory / "stdout.txt").string();
+  process.stderr_path = (directory / "stderr.txt").string();
+  process.time_limit_seconds = timeout;
+  const model::ProcessResult result = model::run_forked(child, process);
+  // What Mesa (and a shader's compiler) said, kept short in messages.
+  std::string said = read_text(directory / "stderr.txt") + read_text(directory / "stdout.txt");
+  if (said.size() > 1500) said = "…" + said.substr(said.size() - 1500);
   const std::string driver_name = std::string("mesa (") + to_string(driver) + ")";
-  auto tail = [&] {
-    const std::string& t = result.stderr_text;
-    return t.empty() ? std::string() : "; stderr: " + (t.size() > 1500 ? "…" + t.substr(t.size() - 1500) : t);
-  };
+  auto tail = [&] { return said.empty() ? std::string() : "; stderr: " + said; };
   if (!result.started)
     throw model::BackendUnavailable(driver_name + ": cannot fork: " + result.start_error);
   if (result.timed_out)
@@ -103,18 +108,9 @@ void run_refusing(Driver driver, int threads, double timeout, const fs::path& di
 detail::UserShader read_shader(const std::string& path, const char* option) {
   detail::UserShader shader;
   if (path.empty()) return shader;
-  std::error_code error;
-  if (!fs::is_regular_file(path, error))
-    throw model::InputError(path, option, "not a regular file");
-  constexpr std::uintmax_t kMaxShaderBytes = 1 << 20;
-  if (fs::file_size(path, error) > kMaxShaderBytes)
-    throw model::InputError(path, option, "larger than 1 MiB: not a shader");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) throw model::IoError(path + ": cannot read");
+  constexpr std::uint64_t kMaxShaderBytes = 1 << 20;  // far above any real shader
   shader.path = path;
-  shader.text = text.str();
+  shader.text = model::read_input_file(path, kMaxShaderBytes, "GLSL shader");
   if (shader.text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw model::InputError(path, option, "the shader is empty");
   if (shader.text.find('\0') != std::string::npos)

@@ -1,13 +1,16 @@
 // A fresh private temporary directory (mkdtemp under $TMPDIR or /tmp), removed with everything
-// in it by the destructor unless kept. Used by the external backends for their files.
+// in it by the destructor unless kept, and by an interrupted run whether kept or not
+// (interrupt.hpp). Used by the external backends for their files.
 #pragma once
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/interrupt.hpp"
 
 #include <stdlib.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <system_error>
 
@@ -22,6 +25,7 @@ class TempDir {
     if (mkdtemp(pattern.data()) == nullptr)
       throw IoError(pattern + ": cannot create a temporary directory");
     path_ = pattern;
+    registered_.emplace(pattern);
   }
   ~TempDir() {
     std::error_code ignored;
@@ -35,6 +39,7 @@ class TempDir {
  private:
   std::filesystem::path path_;
   bool keep_ = false;
+  std::optional<TemporaryPath> registered_;
 };
 
 }  // namespace shadeproof::model
