@@ -18,14 +18,18 @@
 #include <ImfOutputFile.h>
 #include <ImfStdIO.h>
 #include <ImfStringAttribute.h>
+#include <Iex.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -121,9 +125,36 @@ void write_exr(const std::string& path, const Image& image) {
   }
 }
 
-Image read_exr(const std::string& path) {
+namespace {
+
+// An OpenEXR input stream over bytes in memory (read_exr_bytes). Reading past the end throws
+// Iex::InputExc, as Imf::StdIFStream does for a short file.
+class MemoryIStream : public Imf::IStream {
+ public:
+  MemoryIStream(const std::string& bytes, const std::string& name)
+      : Imf::IStream(name.c_str()), bytes_(bytes) {}
+  bool read(char c[], int n) override {
+    if (n < 0 || static_cast<std::uint64_t>(n) > bytes_.size() - position_)
+      throw Iex::InputExc("Unexpected end of file.");
+    std::memcpy(c, bytes_.data() + position_, static_cast<std::size_t>(n));
+    position_ += static_cast<std::uint64_t>(n);
+    return position_ < bytes_.size();
+  }
+  std::uint64_t tellg() override { return position_; }
+  // Past the end is clamped to it: the next read throws, as it would for a file.
+  void seekg(std::uint64_t pos) override {
+    position_ = std::min<std::uint64_t>(pos, bytes_.size());
+  }
+
+ private:
+  const std::string& bytes_;
+  std::uint64_t position_ = 0;
+};
+
+// Both entry points: `path` names the file in messages, `stream` holds its bytes.
+Image read_exr_stream(Imf::IStream& stream, const std::string& path) {
   try {
-    Imf::InputFile file(path.c_str());
+    Imf::InputFile file(stream);
     const Imf::Header& header = file.header();
     const Imath::Box2i window = header.dataWindow();
     const long long w = static_cast<long long>(window.max.x) - window.min.x + 1;
@@ -196,6 +227,23 @@ Image read_exr(const std::string& path) {
   } catch (const std::exception& e) {
     throw IoError(path + ": cannot read OpenEXR file: " + e.what());
   }
+}
+
+}  // namespace
+
+Image read_exr(const std::string& path) {
+  std::unique_ptr<Imf::StdIFStream> stream;
+  try {
+    stream = std::make_unique<Imf::StdIFStream>(path.c_str());
+  } catch (const std::exception& e) {
+    throw IoError(path + ": cannot read OpenEXR file: " + e.what());
+  }
+  return read_exr_stream(*stream, path);
+}
+
+Image read_exr_bytes(const std::string& bytes, const std::string& name) {
+  MemoryIStream stream(bytes, name);
+  return read_exr_stream(stream, name);
 }
 
 }  // namespace shadeproof::model

@@ -153,8 +153,9 @@ std::string obj_file_problem(const std::string& path) {
   return "";
 }
 
-ObjMesh load_obj(const std::string& path) {
-  const std::string text = read_text(path);
+ObjMesh load_obj(const std::string& path) { return parse_obj(read_text(path), path); }
+
+ObjMesh parse_obj(const std::string& text, const std::string& path) {
   const ObjScan scan = scan_obj(text, path);
 
   tinyobj::attrib_t attrib;

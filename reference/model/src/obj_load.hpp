@@ -21,6 +21,8 @@ struct ObjMesh {
 // InputError(path, "", problem) for a file with no triangle left. The caller reports files
 // that cannot be opened (it knows the scene's JSON pointer): see obj_file_problem.
 ObjMesh load_obj(const std::string& path);
+// The same for OBJ text already read; `path` names it in messages.
+ObjMesh parse_obj(const std::string& text, const std::string& path);
 
 // "" when `path` is a readable regular file, else why not ("No such file or directory",
 // "Is a directory", "Permission denied").

@@ -124,13 +124,8 @@ bool encode_png(std::FILE* file, int width, int height, const std::vector<png_by
   return true;
 }
 
-}  // namespace
-
-Image read_png(const std::string& path, PngEncoding encoding) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    throw IoError(path + ": cannot open PNG file: " + std::strerror(errno));
-  }
+// Both entry points: reads and closes `file`; `path` names it in messages.
+Image read_png_stream(std::FILE* file, const std::string& path, PngEncoding encoding) {
   png_byte signature[8] = {};
   const bool is_png = std::fread(signature, 1, 8, file) == 8 && png_sig_cmp(signature, 0, 8) == 0;
   std::rewind(file);
@@ -167,6 +162,24 @@ Image read_png(const std::string& path, PngEncoding encoding) {
     image.coverage[i] = alpha ? code(i, raw.channels - 1) : 1.0f;
   }
   return image;
+}
+
+}  // namespace
+
+Image read_png(const std::string& path, PngEncoding encoding) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    throw IoError(path + ": cannot open PNG file: " + std::strerror(errno));
+  }
+  return read_png_stream(file, path, encoding);
+}
+
+Image read_png_bytes(const std::string& bytes, const std::string& name, PngEncoding encoding) {
+  if (bytes.empty()) throw IoError(name + ": not a PNG file");  // fmemopen refuses size 0
+  // Read only: fmemopen's "r" mode never writes through the pointer.
+  std::FILE* file = fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "r");
+  if (file == nullptr) throw IoError(name + ": cannot read PNG data: " + std::strerror(errno));
+  return read_png_stream(file, name, encoding);
 }
 
 void write_rgb8_png(const std::string& path, int width, int height,

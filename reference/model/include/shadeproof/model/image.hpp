@@ -54,5 +54,7 @@ void write_exr(const std::string& path, const Image& image);
 // Reads any float/half EXR: R, G, B required (Y alone is taken as grey); A, Z and id when
 // present (a missing A means every pixel covered, a missing id means 0 everywhere).
 Image read_exr(const std::string& path);
+// The same for the bytes of an EXR file already in memory; `name` names it in messages.
+Image read_exr_bytes(const std::string& bytes, const std::string& name);
 
 }  // namespace shadeproof::model

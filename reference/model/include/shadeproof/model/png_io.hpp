@@ -30,6 +30,8 @@ float srgb_decode(float encoded);
 // Reads grey, grey+alpha, RGB, RGBA (and palette, expanded) PNGs of 1–16 bits per sample.
 // Throws IoError naming the file and libpng's message on any failure.
 Image read_png(const std::string& path, PngEncoding encoding);
+// The same for the bytes of a PNG file already in memory; `name` names it in messages.
+Image read_png_bytes(const std::string& bytes, const std::string& name, PngEncoding encoding);
 
 // Writes an 8-bit RGB PNG from `rgb` (3·width·height bytes, rows top to bottom). Writes a
 // temporary file beside `path` and renames it; throws IoError naming the file on failure.
