@@ -3,11 +3,25 @@
 # The sources are compiled once (an object library) and archived twice when fault injection
 # is on: shadeproof_harness with the fast path, shadeproof_harness_faulty with its faulty copy
 # (fast/CMakeLists.txt), for `shadeproof-faulty`.
+#
+# The input files it reads (gate.json, a shard's summary.json) are parsed by a library of their
+# own that needs only the model: the fuzz targets (tests/fuzz) link it without the backends.
+set(shadeproof_harness_input_sources
+  src/configuration.cpp src/gate.cpp src/io_util.cpp src/results.cpp src/summary_json.cpp)
+list(TRANSFORM shadeproof_harness_input_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+add_library(shadeproof_harness_inputs STATIC ${shadeproof_harness_input_sources})
+add_library(shadeproof::harness_inputs ALIAS shadeproof_harness_inputs)
+target_include_directories(shadeproof_harness_inputs PUBLIC include)
+target_link_libraries(shadeproof_harness_inputs
+  PUBLIC shadeproof::model
+  PRIVATE nlohmann_json::nlohmann_json shadeproof::warnings shadeproof::opt_reference)
+
 file(GLOB shadeproof_harness_sources CONFIGURE_DEPENDS src/*.cpp)
+list(REMOVE_ITEM shadeproof_harness_sources ${shadeproof_harness_input_sources})
 add_library(shadeproof_harness_objects OBJECT ${shadeproof_harness_sources})
 target_include_directories(shadeproof_harness_objects PUBLIC include)
 target_link_libraries(shadeproof_harness_objects
-  PUBLIC shadeproof::model
+  PUBLIC shadeproof::model shadeproof::harness_inputs
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG shadeproof::warnings shadeproof::opt_reference)
 # The plot step runs Debian's python3 on the scripts in reports/tools/ (found beside the
 # sources; SHADEPROOF_TOOLS_DIR and SHADEPROOF_PYTHON override both at run time).
