@@ -200,7 +200,7 @@ Gate parse_gate(const std::string& text, const std::string& path,
   json document;
   try {
     document = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number that overflows (1e999)
     throw model::InputError(path, "", std::string("not valid JSON: ") + e.what());
   }
   const Reader in{path};

@@ -270,7 +270,7 @@ Summary summary_from_json(const std::string& text, const std::string& path) {
   json v;
   try {
     v = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number that overflows (1e999)
     throw model::InputError(path, "", std::string("not valid JSON: ") + e.what());
   }
   const In in{path};
