@@ -14,6 +14,7 @@ option(SHADEPROOF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ShadeproofFlags)       # shadeproof::warnings, shadeproof::opt_reference, shadeproof::opt_fast
+include(ShadeproofSanitizers)  # SHADEPROOF_SANITIZE, SHADEPROOF_BUILD_FUZZERS
 include(ShadeproofDependencies)
 
 add_subdirectory(reference)

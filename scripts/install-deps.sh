@@ -11,6 +11,7 @@ packages=(
   libpng-dev
   python3 python3-jsonschema python3-matplotlib python3-numpy
   povray libosmesa6-dev openimageio-tools
+  clang libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes of clang 14
 )
 
 missing=()
