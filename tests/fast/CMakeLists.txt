@@ -10,7 +10,8 @@ add_executable(fast_tests
   setup_test.cpp
   vertices_test.cpp
   binning_test.cpp
-  kernel_test.cpp)
+  kernel_test.cpp
+  determinism_test.cpp)
 # clip_test.cpp, span_test.cpp, setup_test.cpp, vertices_test.cpp and binning_test.cpp
 # check internal functions of the set-up and the rasterizer directly (fast/src/clip.hpp,
 # span.hpp, vertex_math.hpp, binning.cpp).
@@ -18,11 +19,12 @@ target_include_directories(fast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/fast/src)
 target_link_libraries(fast_tests PRIVATE shadeproof::fast shadeproof::model GTest::gtest_main
   shadeproof::warnings)
+target_compile_definitions(fast_tests PRIVATE
+  SHADEPROOF_SCENE_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes")
 if(TARGET shadeproof::reference)
   target_sources(fast_tests PRIVATE agreement_test.cpp)
   target_link_libraries(fast_tests PRIVATE shadeproof::reference)
   target_compile_definitions(fast_tests PRIVATE
-    SHADEPROOF_SCENE_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes"
     SHADEPROOF_BOUNDS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/agreement_bounds.txt")
 endif()
 gtest_discover_tests(fast_tests DISCOVERY_TIMEOUT 60)

@@ -12,4 +12,6 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/reference/
 target_link_libraries(render_tests PRIVATE
   shadeproof::reference shadeproof::formulas shadeproof::warnings shadeproof::opt_reference
   GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE
+  SHADEPROOF_SCENE_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes")
 gtest_discover_tests(render_tests)

@@ -1,11 +1,14 @@
 // Determinism across thread counts and runs, float32 inputs, MPFR, and --certify.
+// (The fast path's: tests/fast/determinism_test.cpp.)
 #include "scenes.hpp"
+
+#include "../common/image_bits.hpp"
+#include "shadeproof/model/scene_io.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <thread>
 
 namespace shadeproof::reference {
@@ -41,12 +44,7 @@ model::Scene busy_scene() {
 }
 
 bool identical(const model::Image& a, const model::Image& b) {
-  return a.r.size() == b.r.size() &&
-         std::memcmp(a.r.data(), b.r.data(), a.r.size() * sizeof(float)) == 0 &&
-         std::memcmp(a.g.data(), b.g.data(), a.g.size() * sizeof(float)) == 0 &&
-         std::memcmp(a.b.data(), b.b.data(), a.b.size() * sizeof(float)) == 0 &&
-         std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0 &&
-         a.id == b.id && a.coverage == b.coverage;
+  return shadeproof::testing::first_bit_difference(a, b).empty();
 }
 
 TEST(Determinism, SamePixelsWithOneAndTwoThreads) {
@@ -58,6 +56,31 @@ TEST(Determinism, SamePixelsWithOneAndTwoThreads) {
     EXPECT_TRUE(identical(one, render(s, options(64, v, 2))));
   }
 }
+
+// Standard scenes at 40x40 (2x2 raster tiles of 32, ten raycast tasks of 4 rows): every
+// channel bit-identical with 1, 2 and 8 threads and on a repeated run, in both visibilities
+// (raster only where the scene can be rasterised), at the truth's precision.
+class StandardSceneDeterminism : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StandardSceneDeterminism, EveryChannelIsIdenticalForAnyThreadCount) {
+  model::Scene scene =
+      model::load_scene(std::string(SHADEPROOF_SCENE_DIR) + "/" + GetParam() + ".json");
+  scene.camera.width = scene.camera.height = 40;
+  for (VisibilityRequest v : {VisibilityRequest::raster, VisibilityRequest::raycast}) {
+    if (v == VisibilityRequest::raster && model::needs_raycast(scene)) continue;
+    SCOPED_TRACE(v == VisibilityRequest::raster ? "raster" : "raycast");
+    const model::Image one = render(scene, options(113, v, 1));
+    for (const int threads : {2, 8, 8})
+      EXPECT_EQ(shadeproof::testing::first_bit_difference(one, render(scene, options(113, v, threads))), "")
+          << threads << " threads";
+  }
+}
+
+// Meshes of every generator and an OBJ, eight lights, Cook-Torrance, an environment, and a
+// traced scene (raycast only).
+INSTANTIATE_TEST_SUITE_P(Scenes, StandardSceneDeterminism,
+                         ::testing::Values("eight_lights", "obj_mesh", "cook_torrance_ggx",
+                                           "environment_refract", "glass_over_checker"));
 
 TEST(Determinism, MpfrIsReproducibleAndAgreesWithFloat128) {
   const model::Scene s = busy_scene();
