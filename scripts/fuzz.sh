@@ -36,13 +36,15 @@ rm -rf "$seeds"
 mkdir -p "$seeds/gate" && cp "$root/comparisons/scenes/gate.json" "$seeds/gate/"
 "$build/tests/fuzz/fuzz_replay_tests" --gtest_brief=1
 
-# Seed corpora (read only) of each target; libFuzzer writes new inputs to the first folder.
+# Seed corpora (read only) of each target, its regressions included; libFuzzer writes new
+# inputs to the first folder it is given, the target's own corpus.
 seed_dirs() {
   case "$1" in
     scene_json) echo "$root/comparisons/scenes $root/tests/model/data/good $root/tests/model/data/bad" ;;
     obj) echo "$root/comparisons/meshes $root/tests/model/data/obj" ;;
     exr | png | summary | gate) echo "$seeds/$1" ;;
   esac
+  if [ -d "$fuzz/regressions/$1" ]; then echo "$fuzz/regressions/$1"; fi
 }
 dictionary() {
   case "$1" in
@@ -54,11 +56,11 @@ dictionary() {
 # Runs one target; its exit status goes to BUILD/fuzz-TARGET.status (targets run in parallel).
 run_target() {
   local target=$1 corpus="$build/fuzz-corpus/$1" artifacts="$build/fuzz-artifacts/$1" status=0
-  mkdir -p "$corpus" "$artifacts" "$fuzz/regressions/$target"
+  mkdir -p "$corpus" "$artifacts"
   # shellcheck disable=SC2046  # the folder lists split into arguments
   (cd "$artifacts" && "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
      -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$artifacts/" $(dictionary "$target") \
-     "$corpus" $(seed_dirs "$target") "$fuzz/regressions/$target") >"$build/fuzz-$target.log" 2>&1 ||
+     "$corpus" $(seed_dirs "$target")) >"$build/fuzz-$target.log" 2>&1 ||
     status=$?
   echo "$status" >"$build/fuzz-$target.status"
 }
