@@ -10,6 +10,15 @@
 set(SHADEPROOF_SANITIZE "" CACHE STRING "Sanitizers for every target: address;undefined or thread")
 option(SHADEPROOF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (Clang only)" OFF)
 
+# Highway targets left out of the build (HWY_DISABLED_TARGETS, for every file: the tests must
+# see the targets the fast path has), e.g. "(HWY_AVX3|HWY_AVX3_DL|HWY_SSE4|HWY_SSSE3)" for a
+# sanitizer build: the fast path's kernels are compiled once per target, the most expensive
+# object of the project, and several times more so under AddressSanitizer.
+set(SHADEPROOF_HWY_DISABLED_TARGETS "" CACHE STRING "Highway targets not compiled (HWY_DISABLED_TARGETS)")
+if(SHADEPROOF_HWY_DISABLED_TARGETS)
+  add_compile_definitions(HWY_DISABLED_TARGETS=${SHADEPROOF_HWY_DISABLED_TARGETS})
+endif()
+
 set(SHADEPROOF_FUZZING OFF)
 if(SHADEPROOF_BUILD_FUZZERS)
   include(CheckCXXSourceCompiles)
