@@ -145,7 +145,10 @@ std::string obj_file_problem(const std::string& path) {
 }
 
 ObjMesh load_obj(const std::string& path) {
-  const std::string text = read_input_file(path, kMaxObjBytes, "OBJ file");
+  return parse_obj(read_input_file(path, kMaxObjBytes, "OBJ file"), path);
+}
+
+ObjMesh parse_obj(const std::string& text, const std::string& path) {
   const ObjScan scan = scan_obj(text, path);
 
   tinyobj::attrib_t attrib;
