@@ -75,22 +75,15 @@ TEST(MesaUserShader, FilesThatAreNoShaderAreRefused) {
   }
 }
 
-TEST(MesaUserShader, AHangingShaderIsKilledAtTheTimeLimit) {
+// A render past the time limit is killed, with the child and everything it started. A
+// shader cannot hang llvmpipe for good (it ends every loop after 65535 iterations), so the
+// limit is set below what making the context and compiling the shader take (> 50 ms).
+TEST(MesaUserShader, ARenderPastTheTimeLimitIsKilled) {
   Scratch s;
-  const std::string frag = s.write("hang.frag",
-                                   "#version 330 compatibility\n"
-                                   "void main() {\n"
-                                   "  float x = 0.0;\n"
-                                   // llvmpipe ends a loop after 65535 iterations: three
-                                   // nested ones are ~10^14 a fragment.
-                                   "  for (int i = 0; i >= 0 && sp_light_count >= 0; ++i)\n"
-                                   "    for (int j = 0; j >= 0; ++j)\n"
-                                   "      for (int k = 0; k >= 0; ++k) x += 1.0;\n"
-                                   "  sp_colour = vec4(x);\n"
-                                   "}\n");
   const std::string out = (s.dir / "out.exr").string();
-  const CliRun run = run_shadeproof("render", "--backend mesa --timeout 3 --fragment-shader '" +
-                                                  frag + "' '" + kScene + "' -o '" + out + "'");
+  const CliRun run = run_shadeproof("render", "--backend mesa --timeout 0.005 --fragment-shader '" +
+                                                  kExamples + "/blinn_phong.frag' '" + kScene +
+                                                  "' -o '" + out + "'");
   EXPECT_NE(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("killed after"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(out));
