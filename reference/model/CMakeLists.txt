@@ -5,8 +5,8 @@ add_library(shadeproof_model STATIC ${shadeproof_model_sources})
 add_library(shadeproof::model ALIAS shadeproof_model)
 target_include_directories(shadeproof_model PUBLIC include)
 target_link_libraries(shadeproof_model
-  PUBLIC Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG
+  PUBLIC Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json
   # tinyobjloader's double build: OBJ coordinates are read as doubles, like the rest of the
   # scene, and rounded to float only where a float32 backend asks (rounded_to_float32).
-  PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader_double
+  PRIVATE tinyobjloader::tinyobjloader_double
           shadeproof::warnings shadeproof::opt_reference)

@@ -26,14 +26,16 @@ REJECTED_BY_SCHEMA = [
     "sphere_transform", "sphere_flat", "analytic_obj", "file_normals_cube",
     "checker_cells_negative", "environment_none_extra", "texture_unknown_type",
     "texture_one_color", "texture_color_negative", "texture_size_zero",
-    "texture_without_colors", "unknown_key_texture",
+    "texture_without_colors", "unknown_key_texture", "ior_huge", "ct_ior_tiny", "ct_ior_huge",
+    "shininess_huge", "roughness_tiny", "attenuation_k0_tiny", "attenuation_k2_huge",
+    "shape_type_number", "shape_type_null", "shape_type_array",
 ]
 # Defects only the loader can see: they relate two values, need the OBJ file, or are below
 # the level of JSON values (syntax, duplicate keys, a number that overflows a double).
 LOADER_ONLY = [
     "unknown_material", "eye_equals_target", "up_parallel", "far_below_near",
     "minor_radius_too_big", "singular_matrix", "missing_obj", "file_normals_partial",
-    "obj_index_out_of_range", "malformed", "number_overflow", "duplicate_key",
+    "obj_index_out_of_range", "malformed", "number_overflow", "duplicate_key", "uv_sphere_huge",
 ]
 
 

@@ -34,12 +34,12 @@ const BadFixture kBadFixtures[] = {
     {"max_trace_depth_65", "/max_trace_depth", "must be an integer in 1..64, got 65"},
     {"viewer_unknown", "/viewer", "must be one of: local, infinite; got 'orthographic'"},
     {"background_negative", "/background/1", "must be >= 0, got -0.5"},
-    {"ior_zero", "/materials/white/ior", "must be > 0, got 0"},
-    {"shininess_negative", "/materials/white/shininess", "must be >= 0, got -1"},
-    {"roughness_zero", "/materials/white/cook_torrance/roughness", "must be in (0, 1], got 0"},
+    {"ior_zero", "/materials/white/ior", "must be in [0.01, 100], got 0"},
+    {"shininess_negative", "/materials/white/shininess", "must be in [0, 1e+06], got -1"},
+    {"roughness_zero", "/materials/white/cook_torrance/roughness", "must be in [0.001, 1], got 0"},
     {"f0_one", "/materials/white/cook_torrance/f0/0", "must be in [0, 1), got 1"},
     {"f0_and_ior", "/materials/white/cook_torrance/ior", "cannot be combined with 'f0'"},
-    {"ct_ior_negative", "/materials/white/cook_torrance/ior", "must be > 0, got -1"},
+    {"ct_ior_negative", "/materials/white/cook_torrance/ior", "must be in [0.01, 100], got -1"},
     {"attenuation_all_zero", "/lights/0/attenuation", "k0, k1 and k2 must not all be 0"},
     {"attenuation_unknown", "/lights/0/attenuation", "must be one of: none, inverse_square; got 'linear'"},
     {"mixed_light_styles", "/lights/0/color", "cannot be combined with 'ambient', 'diffuse' or 'specular'"},
@@ -76,8 +76,22 @@ const BadFixture kBadFixtures[] = {
     {"missing_obj", "/objects/0/shape/path", "cannot read OBJ file '"},
     {"file_normals_partial", "/objects/0/normals", "line 7 has a vertex without one"},
     {"malformed", "line 3, column 25", "syntax error while parsing object key"},
-    {"number_overflow", "line 1, column 22", "number overflow parsing '1e999'"},
+    {"number_overflow", "line 1, column 22", "number outside the range of a double"},
     {"duplicate_key", "/name", "duplicate key 'name'"},
+    // Numbers the formulas or a float32 backend cannot take: refused with their range.
+    {"ior_huge", "/materials/white/ior", "must be in [0.01, 100], got 1e+300"},
+    {"ct_ior_tiny", "/materials/white/cook_torrance/ior", "must be in [0.01, 100], got 1e-300"},
+    {"ct_ior_huge", "/materials/white/cook_torrance/ior", "must be in [0.01, 100], got 1e+300"},
+    {"shininess_huge", "/materials/white/shininess", "must be in [0, 1e+06], got 1e+308"},
+    {"roughness_tiny", "/materials/white/cook_torrance/roughness", "must be in [0.001, 1], got 1e-300"},
+    {"attenuation_k0_tiny", "/lights/0/attenuation/k0", "must be 0 or in [1e-9, 1e9], got 1e-308"},
+    {"attenuation_k2_huge", "/lights/0/attenuation/k2", "must be 0 or in [1e-9, 1e9], got 1e+300"},
+    // A "type" that is no string: refused where it is, not a crash.
+    {"shape_type_number", "/objects/0/shape/type", "expected one of: obj, uv_sphere"},
+    {"shape_type_null", "/objects/0/shape/type", "got null"},
+    {"shape_type_array", "/objects/0/shape/type", "got array"},
+    // Counts the schema allows whose product is over the triangle budget.
+    {"uv_sphere_huge", "/objects/0/shape", "would make 8589803520 triangles, over the scene's budget of 16777216"},
 };
 
 class BadScene : public ::testing::TestWithParam<BadFixture> {};
@@ -181,7 +195,7 @@ TEST(SceneRefusal, WrongTypesAtEachLevel) {
 TEST(SceneRefusal, MaterialPointerEscapesSlashAndTilde) {
   json scene = minimal_scene();
   scene["materials"]["a/b~c"] = {{"shininess", -2}};
-  expect_refused(scene, "/materials/a~1b~0c/shininess", "must be >= 0, got -2");
+  expect_refused(scene, "/materials/a~1b~0c/shininess", "must be in [0, 1e+06], got -2");
 }
 
 TEST(SceneRefusal, NearAboveDefaultFar) {

@@ -121,18 +121,21 @@ void write_exr(const std::string& path, const Image& image) {
   }
 }
 
-Image read_exr(const std::string& path) {
+Image read_exr(const std::string& path, std::uint64_t max_pixels) {
   try {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
     const Imath::Box2i window = header.dataWindow();
     const long long w = static_cast<long long>(window.max.x) - window.min.x + 1;
     const long long h = static_cast<long long>(window.max.y) - window.min.y + 1;
-    if (w <= 0 || h <= 0 || w > std::numeric_limits<int>::max() / 2 ||
-        h > std::numeric_limits<int>::max() / 2 || w * h > (1LL << 31)) {
+    if (w <= 0 || h <= 0) {
       throw IoError(path + ": unsupported data window size " + std::to_string(w) + "x" +
                     std::to_string(h));
     }
+    if (const std::string problem = image_size_problem(static_cast<std::uint64_t>(w),
+                                                       static_cast<std::uint64_t>(h), max_pixels);
+        !problem.empty())
+      throw IoError(path + ": " + problem);
 
     const Imf::ChannelList& channels = header.channels();
     std::string present;

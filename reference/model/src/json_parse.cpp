@@ -1,12 +1,20 @@
-// scene.json text → nlohmann::json, with positions for syntax errors (json_parse.hpp).
-#include "json_parse.hpp"
+// JSON text → nlohmann::json, with positions for syntax errors (json_read.hpp).
+#include "shadeproof/model/json_read.hpp"
 
 #include "json_field.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <vector>
 
-namespace shadeproof::model::detail {
+namespace shadeproof::model {
+
+using detail::escape_pointer_token;
+using nlohmann::json;
 
 std::string line_column(const std::string& text, std::size_t byte) {
   const std::size_t end = std::min(byte, text.size());
@@ -23,6 +31,27 @@ std::string line_column(const std::string& text, std::size_t byte) {
 }
 
 namespace {
+
+// nlohmann's message without its prefix ("[json.exception.parse_error.101] parse error at
+// line 1, column 9: ", the position being reported apart, from the byte offset) and without
+// the text it read ("; last read: '…'"): a file named by mistake must not be printed.
+std::string without_text(const std::string& message, const std::string& token) {
+  std::string rest = message;
+  if (const auto bracket = rest.find("] "); rest.starts_with("[") && bracket != std::string::npos)
+    rest = rest.substr(bracket + 2);
+  if (rest.starts_with("parse error")) {
+    if (const auto colon = rest.find(": "); colon != std::string::npos)
+      rest = rest.substr(colon + 2);
+  }
+  const std::string quoted = "; last read: '" + token + "'";
+  if (const auto at = rest.find(quoted); at != std::string::npos) rest.erase(at, quoted.size());
+  // Whatever is left after "last read" (a token nlohmann escaped differently) goes too.
+  if (const auto at = rest.find("; last read:"); at != std::string::npos) {
+    const auto expected = rest.find("; expected ", at);
+    rest.erase(at, expected == std::string::npos ? std::string::npos : expected - at);
+  }
+  return rest;
+}
 
 // nlohmann's DOM builder plus (a) the error position and (b) the JSON pointer of the value
 // being read, for refusing duplicate keys. sax_parse is a template on the handler type, so
@@ -74,7 +103,8 @@ class PointerTrackingBuilder : public nlohmann::detail::json_sax_dom_parser<json
     // `token` being the number.
     const std::size_t back = ex.id == 406 ? token.size() : 1;
     error_byte_ = byte >= back ? byte - back : 0;
-    error_message_ = ex.what();
+    error_message_ = ex.id == 406 ? "number outside the range of a double"
+                                  : without_text(ex.what(), token);
     return false;
   }
 
@@ -107,30 +137,34 @@ class PointerTrackingBuilder : public nlohmann::detail::json_sax_dom_parser<json
   std::string error_message_;
 };
 
-// "[json.exception.parse_error.101] parse error at line 1, column 9: syntax error …" →
-// "syntax error …" (the position is reported separately, computed from the byte offset).
-std::string strip_nlohmann_prefix(const std::string& message) {
-  std::string rest = message;
-  if (const auto bracket = rest.find("] "); rest.starts_with("[") && bracket != std::string::npos)
-    rest = rest.substr(bracket + 2);
-  if (rest.starts_with("parse error")) {
-    if (const auto colon = rest.find(": "); colon != std::string::npos)
-      rest = rest.substr(colon + 2);
-  }
-  return rest;
-}
-
 }  // namespace
 
-json parse_json_text(const std::string& text, const std::string& file) {
+json parse_json(const std::string& text, const std::string& file) {
+  // nlohmann's lexer takes a NUL byte for the end of the input: what follows would be
+  // silently ignored.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(file, line_column(text, nul), "NUL byte (JSON text holds none)");
   json root;
   PointerTrackingBuilder builder(root);
   if (json::sax_parse(text, &builder)) return root;
   if (!builder.duplicate_pointer().empty())
     throw InputError(file, builder.duplicate_pointer(),
                      "duplicate key '" + builder.duplicate_key() + "'");
-  throw InputError(file, line_column(text, builder.error_byte()),
-                   strip_nlohmann_prefix(builder.error_message()));
+  throw InputError(file, line_column(text, builder.error_byte()), builder.error_message());
 }
 
-}  // namespace shadeproof::model::detail
+json read_json_file(const std::string& path, const std::string& what) {
+  auto refuse = [&](int error) {
+    throw InputError(path, "", "cannot read the " + what + ": " + std::strerror(error));
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) refuse(EISDIR);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) refuse(errno != 0 ? errno : EACCES);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) refuse(errno != 0 ? errno : EIO);
+  return parse_json(text.str(), path);
+}
+
+}  // namespace shadeproof::model

@@ -7,6 +7,15 @@ namespace {
 
 // "attenuation": "none" | "inverse_square" | {"k0", "k1", "k2", "clamp"}:
 // f_att(d) = 1, 1/d², or 1/(k0 + k1·d + k2·d²) (min(…, 1) when clamped).
+// A coefficient is 0 or in [1e-9, 1e9]: 1e-308 alone would make f_att 1e308 (inf in
+// float32), and is 0 in float32 besides.
+double read_coefficient(const JsonField& field) {
+  const double k = field.number();
+  if (!(k == 0 || (k >= 1e-9 && k <= 1e9)))
+    field.fail("must be 0 or in [1e-9, 1e9], got " + format_number(k));
+  return k;
+}
+
 Attenuation read_attenuation(const JsonField& field) {
   Attenuation att;
   if (field.value().is_string()) {
@@ -19,9 +28,9 @@ Attenuation read_attenuation(const JsonField& field) {
                json_kind(field.value()));
   field.expect_object({"k0", "k1", "k2", "clamp"});
   att.form = AttenuationForm::polynomial;
-  if (const auto k = field.find("k0")) att.k0 = k->non_negative();
-  if (const auto k = field.find("k1")) att.k1 = k->non_negative();
-  if (const auto k = field.find("k2")) att.k2 = k->non_negative();
+  if (const auto k = field.find("k0")) att.k0 = read_coefficient(*k);
+  if (const auto k = field.find("k1")) att.k1 = read_coefficient(*k);
+  if (const auto k = field.find("k2")) att.k2 = read_coefficient(*k);
   att.clamp = boolean_or(field, "clamp", att.clamp);
   if (att.k0 == 0 && att.k1 == 0 && att.k2 == 0)
     field.fail("k0, k1 and k2 must not all be 0 (1/(k0 + k1 d + k2 d^2) would be infinite)");
@@ -78,9 +87,9 @@ Light read_light(const JsonField& field) {
     const JsonField direction = field.required("direction");
     const Vec3 d = direction.vec3();
     if (d == Vec3::Zero()) direction.fail("must not be zero");
-    // stableNorm scales before squaring, so 1e200 or 1e-200 components neither overflow
-    // nor underflow; |d̂| = 1 within a few ulps of double.
-    light.direction = d / d.stableNorm();
+    // Scale-safe (unit_vector): 1e200 or 1e-200 components neither overflow nor underflow;
+    // |d̂| = 1 within a few ulps of double.
+    light.direction = unit_vector(d);
   }
   read_light_colours(field, light);
   return light;

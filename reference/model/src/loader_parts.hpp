@@ -10,6 +10,14 @@
 
 namespace shadeproof::model::detail {
 
+// v/|v|, computed scale-safely: v is first divided by its largest |component| (exactly, for
+// the axis-aligned vectors scenes mostly hold), so that components of 1e-300 or 1e300 neither
+// underflow nor overflow when squared. v must not be zero.
+inline Vec3 unit_vector(const Vec3& v) {
+  const Vec3 w = v / v.cwiseAbs().maxCoeff();
+  return w / w.norm();
+}
+
 Camera read_camera(const JsonField& camera, const LoadOptions& options);
 Environment read_environment(const JsonField& environment);
 Light read_light(const JsonField& light);

@@ -12,10 +12,19 @@ double normal_incidence_reflectance(double ior) {
   return r * r;
 }
 
+// Ranges outside which some backend's float32 arithmetic, or the formula itself, leaves its
+// documented value (docs/scene-format.md#materials): an ior of 1e300 or 1e-300 gives F0 = 1,
+// a roughness of 1e-300 squares to 0 in float32, a shininess of 1e308 is inf in float32.
+constexpr double kMinIor = 0.01, kMaxIor = 100;
+constexpr double kMinRoughness = 1e-3;
+constexpr double kMaxShininess = 1e6;
+
+double read_ior(const JsonField& field) { return field.number_in(kMinIor, false, kMaxIor, false); }
+
 CookTorrance read_cook_torrance(const JsonField& field) {
   field.expect_object({"roughness", "distribution", "fresnel", "f0", "ior"});
   CookTorrance ct;
-  if (const auto m = field.find("roughness")) ct.roughness = m->number_in(0, true, 1, false);
+  if (const auto m = field.find("roughness")) ct.roughness = m->number_in(kMinRoughness, false, 1, false);
   ct.distribution = choice_or(field, "distribution", {"beckmann", "ggx"}, ct.distribution);
   ct.fresnel = choice_or(field, "fresnel", {"exact", "schlick"}, ct.fresnel);
   if (const auto f0 = field.find("f0")) {
@@ -23,7 +32,7 @@ CookTorrance read_cook_torrance(const JsonField& field) {
     ct.f0 = f0->vec3();
     for (std::size_t i = 0; i < 3; ++i) f0->element(i).number_in(0, false, 1, true);
   } else if (const auto ior = field.find("ior")) {
-    ct.f0 = Color::Constant(normal_incidence_reflectance(ior->positive()));
+    ct.f0 = Color::Constant(normal_incidence_reflectance(read_ior(*ior)));
   }
   return ct;
 }
@@ -53,13 +62,13 @@ Material read_material(const JsonField& field, const std::string& name) {
   m.diffuse = color_or(field, "diffuse", m.diffuse);
   m.specular = color_or(field, "specular", m.specular);
   m.emission = color_or(field, "emission", m.emission);
-  if (const auto n = field.find("shininess")) m.shininess = n->non_negative();
+  if (const auto n = field.find("shininess")) m.shininess = n->number_in(0, false, kMaxShininess, false);
   m.specular_model = choice_or(field, "specular_model",
                                {"none", "phong", "blinn", "cook_torrance"}, m.specular_model);
   if (const auto ct = field.find("cook_torrance")) m.cook_torrance = read_cook_torrance(*ct);
   if (const auto w = field.find("reflect")) m.reflect = w->non_negative();
   if (const auto w = field.find("refract")) m.refract = w->non_negative();
-  if (const auto ior = field.find("ior")) m.ior = ior->positive();
+  if (const auto ior = field.find("ior")) m.ior = read_ior(*ior);
   if (const auto t = field.find("texture")) m.texture = read_texture(*t);
   return m;
 }

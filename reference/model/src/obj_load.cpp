@@ -3,8 +3,9 @@
 // tinyobjloader reports neither line numbers nor out-of-range indices (it skips or clamps
 // them), so the text is first scanned here: every v/vn line must hold three finite numbers
 // and every f index must address an existing element (positive indices anywhere in the
-// file, negative ones relative to the elements read so far, 0 never). The parse itself, and
-// the triangulation of polygons, is tinyobjloader's.
+// file, negative ones relative to the elements read so far, 0 never). The parse itself is
+// tinyobjloader's; the triangulation is done here, in linear time (tinyobjloader's ear
+// clipping takes minutes on one face of 200 000 vertices).
 #include "obj_load.hpp"
 
 #include "shadeproof/model/errors.hpp"
@@ -12,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <tiny_obj_loader.h>
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -32,9 +34,33 @@ struct ObjScan {
   // strtod: correctly rounded, where tinyobjloader's own reader is not (it reads "0.6" one
   // ulp off).
   std::vector<Vec3> position_values, normal_values;
-  std::size_t faces = 0;
+  // Corners of every face, in file order: tinyobjloader counts them in an unsigned char
+  // (a face of 256 vertices would be 0 there).
+  std::vector<std::uint32_t> face_sizes;
+  std::uint64_t triangles = 0;  // after triangulation, zero-area ones included
   std::size_t first_line_without_normals = 0;
 };
+
+// Bounds on what one file may make the loader hold (docs/robustness.md): triangles up to the
+// scene's remaining budget, and as many v and vn lines as three times the scene's budget of
+// triangles (each triangle may have its own three corners).
+constexpr std::size_t kMaxElements = 3 * kMaxSceneTriangles;
+
+// Every line ending ("\r\n", "\n" and a lone "\r") as "\n": tinyobjloader ends lines at
+// '\r' too, and the scan below must see the same lines it does.
+std::string with_newlines(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out += text[i];
+    } else {
+      out += '\n';
+      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    }
+  }
+  return out;
+}
 
 [[noreturn]] void fail_line(const std::string& path, std::size_t line, const std::string& problem) {
   throw InputError(path, "line " + std::to_string(line), problem);
@@ -72,6 +98,16 @@ void check_index(const std::string& path, std::size_t line, const std::string& t
   }
 }
 
+// A normal is normalised by every backend, some in float32: zero has no direction, and one
+// whose largest component is below 1e-18 or above 1e18 under- or overflows float32 when
+// squared.
+void check_normal(const std::string& path, std::size_t line, const Vec3& normal) {
+  const double largest = normal.cwiseAbs().maxCoeff();
+  if (largest == 0) fail_line(path, line, "a normal must not be zero (it has no direction)");
+  if (largest < 1e-18 || largest > 1e18)
+    fail_line(path, line, "a normal's largest component must be in [1e-18, 1e18] in magnitude");
+}
+
 // Pass 1: counts, so that pass 2 can check forward (positive) references.
 ObjScan count_elements(const std::string& text) {
   ObjScan scan;
@@ -86,7 +122,8 @@ ObjScan count_elements(const std::string& text) {
   return scan;
 }
 
-ObjScan scan_obj(const std::string& text, const std::string& path) {
+ObjScan scan_obj(const std::string& text, const std::string& path,
+               std::uint64_t max_triangles) {
   const ObjScan total = count_elements(text);
   ObjScan seen;
   std::istringstream in(text);
@@ -101,12 +138,20 @@ ObjScan scan_obj(const std::string& text, const std::string& path) {
       if (tokens.size() < 4 || !parse_finite(tokens[1], value.x()) ||
           !parse_finite(tokens[2], value.y()) || !parse_finite(tokens[3], value.z()))
         fail_line(path, number, "expected '" + kind + " x y z' with three finite numbers");
-      ++(kind == "v" ? seen.positions : seen.normals);
+      if (kind == "vn") check_normal(path, number, value);
+      std::size_t& count = kind == "v" ? seen.positions : seen.normals;
+      if (++count > kMaxElements)
+        fail_line(path, number, "more than " + std::to_string(kMaxElements) + " '" + kind +
+                                    "' lines (the most a scene may use)");
       (kind == "v" ? seen.position_values : seen.normal_values).push_back(value);
     } else if (kind == "vt") {
       ++seen.texcoords;
     } else if (kind == "f") {
       if (tokens.size() < 4) fail_line(path, number, "a face needs at least 3 vertices");
+      seen.triangles += tokens.size() - 3;
+      if (seen.triangles > max_triangles)
+        fail_line(path, number, "more than " + std::to_string(max_triangles) +
+                                    " triangles (the scene's budget left for this file)");
       bool all_normals = true;
       for (std::size_t i = 1; i < tokens.size(); ++i) {
         // v, v/vt, v//vn or v/vt/vn
@@ -126,7 +171,7 @@ ObjScan scan_obj(const std::string& text, const std::string& path) {
         else
           all_normals = false;
       }
-      ++seen.faces;
+      seen.face_sizes.push_back(static_cast<std::uint32_t>(tokens.size() - 1));
       if (!all_normals && seen.first_line_without_normals == 0)
         seen.first_line_without_normals = number;
     }
@@ -153,9 +198,24 @@ std::string obj_file_problem(const std::string& path) {
   return "";
 }
 
-ObjMesh load_obj(const std::string& path) {
-  const std::string text = read_text(path);
-  const ObjScan scan = scan_obj(text, path);
+// The triangles of one face of `count` corners: a triangle as it is; a quad split along its
+// shorter diagonal (as tinyobjloader splits it); a larger polygon fanned from its first
+// corner (it is taken to be convex).
+template <class Position>
+std::vector<std::array<std::size_t, 3>> triangulate(std::size_t count, const Position& at) {
+  if (count == 4) {
+    const bool diagonal_02 = (at(2) - at(0)).squaredNorm() < (at(3) - at(1)).squaredNorm();
+    if (diagonal_02) return {{0, 1, 2}, {0, 2, 3}};
+    return {{0, 1, 3}, {1, 2, 3}};
+  }
+  std::vector<std::array<std::size_t, 3>> triangles;
+  for (std::size_t k = 1; k + 1 < count; ++k) triangles.push_back({0, k, k + 1});
+  return triangles;
+}
+
+ObjMesh load_obj(const std::string& path, std::uint64_t max_triangles) {
+  const std::string text = with_newlines(read_text(path));
+  const ObjScan scan = scan_obj(text, path, max_triangles);
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
@@ -164,12 +224,12 @@ ObjMesh load_obj(const std::string& path) {
   std::istringstream stream(text);
   tinyobj::MaterialReader* no_materials = nullptr;  // materials are the scene's, not the MTL's
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, no_materials,
-                        /*triangulate=*/true))
+                        /*triangulate=*/false))
     throw InputError(path, "", "not a readable OBJ file: " + err);
 
   ObjMesh result;
   result.first_line_without_normals = scan.first_line_without_normals;
-  const bool with_normals = scan.faces > 0 && scan.first_line_without_normals == 0;
+  const bool with_normals = !scan.face_sizes.empty() && scan.first_line_without_normals == 0;
   auto position = [&](const tinyobj::index_t& i) {
     return scan.position_values.at(static_cast<std::size_t>(i.vertex_index));
   };
@@ -188,23 +248,28 @@ ObjMesh load_obj(const std::string& path) {
     return it->second;
   };
 
-  for (const tinyobj::shape_t& shape : shapes) {
-    std::size_t offset = 0;
-    for (const auto count : shape.mesh.num_face_vertices) {
-      const auto* face = &shape.mesh.indices[offset];
-      offset += count;
-      // Triangulated already; a polygon left over is fanned from its first vertex.
-      for (std::size_t k = 1; k + 1 < count; ++k) {
-        const std::array<tinyobj::index_t, 3> corners = {face[0], face[k], face[k + 1]};
-        const Vec3 p0 = position(corners[0]);
-        // Zero area in object space: (p1 − p0) × (p2 − p0) exactly 0 in double.
-        if ((position(corners[1]) - p0).cross(position(corners[2]) - p0) == Vec3::Zero()) {
-          ++result.zero_area_triangles;
-          continue;
-        }
-        result.mesh.triangles.push_back(
-            {vertex(corners[0]), vertex(corners[1]), vertex(corners[2])});
+  // The faces in file order, their sizes from the scan; tinyobjloader's indices of every
+  // shape, one after the other, are the same corners in the same order.
+  std::vector<tinyobj::index_t> corners_in_order;
+  for (const tinyobj::shape_t& shape : shapes)
+    corners_in_order.insert(corners_in_order.end(), shape.mesh.indices.begin(),
+                            shape.mesh.indices.end());
+  std::size_t offset = 0;
+  for (const std::uint32_t count : scan.face_sizes) {
+    if (offset + count > corners_in_order.size())
+      throw InputError(path, "", "tinyobjloader read fewer face corners than the file holds");
+    const tinyobj::index_t* face = &corners_in_order[offset];
+    offset += count;
+    const auto corner_position = [&](std::size_t k) { return position(face[k]); };
+    for (const auto& [i, j, k] : triangulate(static_cast<std::size_t>(count), corner_position)) {
+      const std::array<tinyobj::index_t, 3> corners = {face[i], face[j], face[k]};
+      const Vec3 p0 = position(corners[0]);
+      // Zero area in object space: (p1 − p0) × (p2 − p0) exactly 0 in double.
+      if ((position(corners[1]) - p0).cross(position(corners[2]) - p0) == Vec3::Zero()) {
+        ++result.zero_area_triangles;
+        continue;
       }
+      result.mesh.triangles.push_back({vertex(corners[0]), vertex(corners[1]), vertex(corners[2])});
     }
   }
   if (result.mesh.triangles.empty())

@@ -15,12 +15,15 @@ struct ObjMesh {
   std::uint64_t zero_area_triangles = 0;
 };
 
-// Reads `path` (polygons fan-triangulated by tinyobjloader, vertices split where
+// Reads `path` (lines ended by "\n", "\r\n" or "\r"; quads split along the shorter
+// diagonal, larger polygons fanned from their first vertex; vertices split where
 // position/normal index pairs differ, zero-area triangles skipped and counted). Throws
-// InputError(path, "line N", problem) for a malformed line or an index out of range, and
-// InputError(path, "", problem) for a file with no triangle left. The caller reports files
-// that cannot be opened (it knows the scene's JSON pointer): see obj_file_problem.
-ObjMesh load_obj(const std::string& path);
+// InputError(path, "line N", problem) for a malformed line, an index out of range, a zero
+// normal, or the line where the file passes `max_triangles` triangles (or kMaxElements v or
+// vn lines), and InputError(path, "", problem) for a file with no triangle left. The caller
+// reports files that cannot be opened (it knows the scene's JSON pointer): see
+// obj_file_problem.
+ObjMesh load_obj(const std::string& path, std::uint64_t max_triangles = kMaxSceneTriangles);
 
 // "" when `path` is a readable regular file, else why not ("No such file or directory",
 // "Is a directory", "Permission denied").

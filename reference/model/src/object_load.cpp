@@ -34,8 +34,27 @@ double positive_or(const JsonField& object, std::string_view key, double fallbac
   return field ? field->positive() : fallback;
 }
 
-// Upper bounds on tessellation counts keep a typo from asking for 10¹⁸ triangles.
+// Whether "shape" is an object whose "type" is the string `name`; anything else (a number,
+// null, no type at all) is not, and read_shape refuses it with its pointer.
+bool shape_type_is(const JsonField& shape, std::string_view name) {
+  const auto type = shape.value().is_object() ? shape.find("type") : std::nullopt;
+  return type && type->value().is_string() && type->value().get_ref<const std::string&>() == name;
+}
+
+// Upper bounds on tessellation counts keep a typo from asking for 10¹⁸ triangles; the
+// scene's triangle budget (kMaxSceneTriangles) bounds their products.
 constexpr int kMaxSegments = 1 << 16;
+
+// Counts `count` more triangles against the scene's budget before they are generated.
+void reserve_triangles(const JsonField& shape, LoadStats& stats, std::uint64_t count) {
+  if (count > kMaxSceneTriangles - stats.triangles)
+    shape.fail("would make " + std::to_string(count) + " triangles, over the scene's budget of " +
+               std::to_string(kMaxSceneTriangles) + " (" + std::to_string(stats.triangles) +
+               " used before this shape)");
+  stats.triangles += count;
+}
+
+std::uint64_t twice(std::uint64_t a, std::uint64_t b) { return 2 * a * b; }
 
 // Fills object.mesh (or the analytic sphere) from "shape"; returns its type.
 ShapeType read_shape(const JsonField& field, Object& object, const std::string& base_dir,
@@ -51,7 +70,8 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
       const std::string path = (std::filesystem::path(base_dir) / relative).string();
       if (const std::string problem = obj_file_problem(path); !problem.empty())
         path_field.fail("cannot read OBJ file '" + path + "': " + problem);
-      ObjMesh obj = load_obj(path);
+      ObjMesh obj = load_obj(path, kMaxSceneTriangles - stats.triangles);
+      stats.triangles += obj.mesh.triangles.size();
       if (want_file_normals && obj.first_line_without_normals != 0)
         normals_field.fail("\"file\" needs a normal on every face vertex, but '" + path +
                            "' line " + std::to_string(obj.first_line_without_normals) +
@@ -61,23 +81,30 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
       object.source = "obj:" + relative;
       return type;
     }
-    case ShapeType::uv_sphere:
+    case ShapeType::uv_sphere: {
       field.expect_object({"type", "radius", "stacks", "slices"});
-      object.mesh = uv_sphere(positive_or(field, "radius", 1.0),
-                              integer_or(field, "stacks", 2, kMaxSegments, 16),
-                              integer_or(field, "slices", 3, kMaxSegments, 32));
+      const double radius = positive_or(field, "radius", 1.0);
+      const int stacks = integer_or(field, "stacks", 2, kMaxSegments, 16);
+      const int slices = integer_or(field, "slices", 3, kMaxSegments, 32);
+      reserve_triangles(field, stats, twice(static_cast<std::uint64_t>(slices),
+                                            static_cast<std::uint64_t>(stacks) - 1));
+      object.mesh = uv_sphere(radius, stacks, slices);
       break;
+    }
     case ShapeType::plane: {
       field.expect_object({"type", "size", "divisions"});
       const auto size = field.has("size") ? positive_pair(field.required("size"))
                                           : std::array<double, 2>{1, 1};
       const auto div = field.has("divisions") ? count_pair(field.required("divisions"))
                                               : std::array<int, 2>{1, 1};
+      reserve_triangles(field, stats, twice(static_cast<std::uint64_t>(div[0]),
+                                            static_cast<std::uint64_t>(div[1])));
       object.mesh = plane(size[0], size[1], div[0], div[1]);
       break;
     }
     case ShapeType::cube:
       field.expect_object({"type", "size"});
+      reserve_triangles(field, stats, 12);
       object.mesh = cube(positive_or(field, "size", 1.0));
       break;
     case ShapeType::torus: {
@@ -90,8 +117,11 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
       else if (!(minor < major))
         field.fail("the default minor_radius 0.25 must be < major_radius (" +
                    format_number(major) + "): give minor_radius");
-      object.mesh = torus(major, minor, integer_or(field, "major_segments", 3, kMaxSegments, 48),
-                          integer_or(field, "minor_segments", 3, kMaxSegments, 24));
+      const int major_segments = integer_or(field, "major_segments", 3, kMaxSegments, 48);
+      const int minor_segments = integer_or(field, "minor_segments", 3, kMaxSegments, 24);
+      reserve_triangles(field, stats, twice(static_cast<std::uint64_t>(major_segments),
+                                            static_cast<std::uint64_t>(minor_segments)));
+      object.mesh = torus(major, minor, major_segments, minor_segments);
       break;
     }
     case ShapeType::sphere:
@@ -133,8 +163,8 @@ Object read_object(const JsonField& field, std::size_t index,
   // The type is looked at first so that a request the shape cannot satisfy is refused
   // before an OBJ file is read.
   const JsonField shape = field.required("shape");
-  const bool is_obj = shape.value().is_object() && shape.value().value("type", "") == "obj";
-  const bool is_sphere = shape.value().is_object() && shape.value().value("type", "") == "sphere";
+  const bool is_obj = shape_type_is(shape, "obj");
+  const bool is_sphere = shape_type_is(shape, "sphere");
   const JsonField normals = field.has("normals") ? field.required("normals") : field;
   if (object.normals == NormalSource::analytic && is_obj)
     normals.fail("\"analytic\" needs a generated shape or an analytic sphere (an OBJ has no "

@@ -65,7 +65,16 @@ struct RawPng {
   std::vector<png_byte> bytes;
 };
 
-bool decode_png(std::FILE* file, RawPng& raw, PngMessage& message) {
+// Whether the declared size is over the limits, the problem then in `message`. A function of
+// its own: the string it holds is gone before decode_png may jump.
+bool size_refused(const RawPng& raw, std::uint64_t max_pixels, PngMessage& message) {
+  const std::string problem = image_size_problem(raw.width, raw.height, max_pixels);
+  if (problem.empty()) return false;
+  std::snprintf(message.text, sizeof message.text, "%s", problem.c_str());
+  return true;
+}
+
+bool decode_png(std::FILE* file, RawPng& raw, PngMessage& message, std::uint64_t max_pixels) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_png_error,
                                            on_png_warning);
   if (png == nullptr) return false;
@@ -89,9 +98,9 @@ bool decode_png(std::FILE* file, RawPng& raw, PngMessage& message) {
   raw.height = png_get_image_height(png, info);
   raw.channels = png_get_channels(png, info);
   raw.bit_depth = png_get_bit_depth(png, info);
-  if (raw.width == 0 || raw.height == 0 || raw.width > (1u << 16) || raw.height > (1u << 16)) {
-    png_error(png, "image size outside 1..65536");
-  }
+  // Checked before the rows are allocated: a 69-byte file may declare 65536 × 65536.
+  if (raw.width == 0 || raw.height == 0) png_error(png, "image of zero size");
+  if (size_refused(raw, max_pixels, message)) png_longjmp(png, 1);
   const std::size_t row_bytes = png_get_rowbytes(png, info);
   raw.bytes.resize(row_bytes * raw.height);
   raw.rows.resize(raw.height);
@@ -126,7 +135,7 @@ bool encode_png(std::FILE* file, int width, int height, const std::vector<png_by
 
 }  // namespace
 
-Image read_png(const std::string& path, PngEncoding encoding) {
+Image read_png(const std::string& path, PngEncoding encoding, std::uint64_t max_pixels) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
     throw IoError(path + ": cannot open PNG file: " + std::strerror(errno));
@@ -136,7 +145,7 @@ Image read_png(const std::string& path, PngEncoding encoding) {
   std::rewind(file);
   RawPng raw;
   PngMessage message;
-  const bool ok = is_png && decode_png(file, raw, message);
+  const bool ok = is_png && decode_png(file, raw, message, max_pixels);
   std::fclose(file);
   if (!is_png) throw IoError(path + ": not a PNG file");
   if (!ok) throw IoError(path + ": cannot read PNG file: " + message.text);

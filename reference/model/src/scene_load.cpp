@@ -1,6 +1,6 @@
 // scene.json → Scene (scene_io.hpp): the top level, the camera and the environment.
-#include "json_parse.hpp"
 #include "loader_parts.hpp"
+#include "shadeproof/model/json_read.hpp"
 
 #include <Eigen/Geometry>
 
@@ -37,12 +37,20 @@ Camera read_camera(const JsonField& field, const LoadOptions& options) {
 
   const Vec3 forward = camera.target - camera.eye;
   if (forward == Vec3::Zero()) field.required("target").fail("must differ from eye");
+  // A float32 backend sees the camera rounded: there eye and target must differ too.
+  if (forward.cast<float>() == Eigen::Vector3f::Zero() ||
+      camera.target.cast<float>() == camera.eye.cast<float>())
+    field.required("target").fail("must differ from eye also in float32 (the fast path's "
+                                  "precision)");
   if (camera.up == Vec3::Zero()) field.required("up").fail("must not be zero");
   // Parallel: sin of the angle between up and forward below 1e-9. The camera basis
   // right = forward × up / |forward × up| loses about log10(1/sin) digits, so a nearly
-  // parallel up would leave it meaningless well before it became exactly parallel.
-  const Vec3 f = forward.normalized(), u = camera.up.normalized();
-  if (!(f.cross(u).norm() > 1e-9))
+  // parallel up would leave it meaningless well before it became exactly parallel. Both are
+  // made unit scale-safely first, so [0, 1e-300, 0] is an up like any other; up is kept unit
+  // (only its direction means anything), which a float32 backend can represent.
+  const Vec3 f = unit_vector(forward);
+  camera.up = unit_vector(camera.up);
+  if (!(f.cross(camera.up).norm() > 1e-9))
     field.required("up").fail("must not be parallel to the view direction (target - eye)");
 
   const auto pixels =
@@ -107,7 +115,7 @@ Scene read_scene(const JsonField& root, const std::string& path, const std::stri
 
 Scene parse_scene(const std::string& json_text, const std::string& path_for_messages,
                   const std::string& base_dir, const LoadOptions& options, LoadStats* stats) {
-  const nlohmann::json document = detail::parse_json_text(json_text, path_for_messages);
+  const nlohmann::json document = parse_json(json_text, path_for_messages);
   LoadStats local;
   Scene scene = detail::read_scene(detail::JsonField(document, "", path_for_messages),
                                    path_for_messages, base_dir, options, local);

@@ -86,12 +86,18 @@ Mat4 read_transform(const JsonField& field) {
   }
   // Singular (or too close to it to invert meaningfully): |det| relative to the product of
   // the row lengths (Hadamard's bound, so the test does not depend on the overall scale) at
-  // most 1e-12.
+  // most 1e-12. Computed as the determinant of the rows made unit first, so that neither
+  // the determinant nor the bound overflows (scale 1e150) or underflows (1e-150).
   const Eigen::Matrix3d a = m.topLeftCorner<3, 3>();
-  const double bound = a.row(0).stableNorm() * a.row(1).stableNorm() * a.row(2).stableNorm();
-  if (!(std::abs(a.determinant()) > 1e-12 * bound) || !std::isfinite(a.determinant()))
-    field.fail("the transform is singular (its 3x3 part has determinant " +
-               format_number(a.determinant()) + ")");
+  Eigen::Matrix3d unit_rows = a;
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    const double length = a.row(i).stableNorm();
+    if (length > 0) unit_rows.row(i) /= length;
+  }
+  const double relative = unit_rows.determinant();
+  if (!(std::abs(relative) > 1e-12))
+    field.fail("the transform is singular (its 3x3 part's determinant is " +
+               format_number(relative) + " times the product of its row lengths)");
   return m;
 }
 

@@ -16,6 +16,20 @@ namespace shadeproof::model {
 template <class T>
 using Channel = std::vector<T, boost::alignment::aligned_allocator<T, 64>>;
 
+// Size limits (docs/robustness.md, "Sizes and memory"). A camera's width and height are at
+// most kMaxImageSide; an image holds at most a pixel budget of kDefaultMaxPixels unless a
+// command's --max-pixels sets another, never above kMaxPixelsLimit. Readers check the size a
+// file declares against the budget before allocating anything.
+constexpr int kMaxImageSide = 16384;
+constexpr std::uint64_t kDefaultMaxPixels = std::uint64_t{16} * 1024 * 1024;
+constexpr std::uint64_t kMaxPixelsLimit =
+    static_cast<std::uint64_t>(kMaxImageSide) * static_cast<std::uint64_t>(kMaxImageSide);
+
+// "" when a width × height image fits the limits above and `max_pixels`, else the problem
+// ("declares 65536x65536 = 4294967296 pixels, over the budget of 16777216 (--max-pixels)").
+std::string image_size_problem(std::uint64_t width, std::uint64_t height,
+                               std::uint64_t max_pixels);
+
 // Pixel (x, y) is at index y·width + x, y = 0 the top row.
 struct Image {
   int width = 0;
@@ -47,12 +61,19 @@ struct Image {
   std::size_t pixel_count() const { return r.size(); }
 };
 
+// "" when every R, G and B value is finite, else how many pixels are not and where the first
+// is ("3 pixels have a NaN or infinite colour, the first at x 4, y 7"). Depth may be +inf
+// (nothing there); a colour never may.
+std::string nonfinite_colour_problem(const Image& image);
+
 // OpenEXR I/O (exr.cpp). Channels: R, G, B, A (coverage), Z (depth) as FLOAT, id as UINT.
 // write_exr writes to a temporary file beside `path` and renames it, so a failed write
 // leaves nothing behind. Both throw IoError (errors.hpp) naming the file and the problem.
 void write_exr(const std::string& path, const Image& image);
 // Reads any float/half EXR: R, G, B required (Y alone is taken as grey); A, Z and id when
 // present (a missing A means every pixel covered, a missing id means 0 everywhere).
-Image read_exr(const std::string& path);
+// Files declaring a size beyond image_size_problem's limits are refused before any pixel is
+// allocated.
+Image read_exr(const std::string& path, std::uint64_t max_pixels = kDefaultMaxPixels);
 
 }  // namespace shadeproof::model

@@ -29,7 +29,10 @@ float srgb_decode(float encoded);
 
 // Reads grey, grey+alpha, RGB, RGBA (and palette, expanded) PNGs of 1–16 bits per sample.
 // Throws IoError naming the file and libpng's message on any failure.
-Image read_png(const std::string& path, PngEncoding encoding);
+// A PNG declaring more than `max_pixels` (or a side over kMaxImageSide) is refused before its
+// rows are allocated.
+Image read_png(const std::string& path, PngEncoding encoding,
+               std::uint64_t max_pixels = kDefaultMaxPixels);
 
 // Writes an 8-bit RGB PNG from `rgb` (3·width·height bytes, rows top to bottom). Writes a
 // temporary file beside `path` and renames it; throws IoError naming the file on failure.

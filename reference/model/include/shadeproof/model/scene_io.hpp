@@ -1,6 +1,7 @@
 // Loading and validating scene.json (docs/scene-format.md, schema/scene.schema.json).
 #pragma once
 
+#include "shadeproof/model/image.hpp"
 #include "shadeproof/model/scene.hpp"
 
 #include <cstdint>
@@ -9,12 +10,18 @@
 namespace shadeproof::model {
 
 struct LoadOptions {
-  // Refuse scenes with more pixels than this (width·height).
-  std::uint64_t max_pixels = 16ull * 1024 * 1024;
+  // Refuse scenes with more pixels than this (width·height); at most kMaxPixelsLimit.
+  std::uint64_t max_pixels = kDefaultMaxPixels;
 };
+
+// The most triangles a scene may hold, all its meshes together (generated and OBJ): counted
+// before any is generated or read, so that 65536 × 65536 segments are refused, not allocated.
+// About 1.3 GB of mesh data in double; docs/robustness.md.
+constexpr std::uint64_t kMaxSceneTriangles = std::uint64_t{1} << 24;
 
 struct LoadStats {
   std::uint64_t zero_area_triangles = 0;  // skipped at load (degenerate in object space)
+  std::uint64_t triangles = 0;            // every mesh's, as loaded so far
 };
 
 // Loads, tessellates and validates everything (OBJ files included) before returning; throws
