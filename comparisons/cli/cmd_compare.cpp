@@ -26,6 +26,7 @@ struct CompareArgs {
   std::uint64_t fail_ulp = 0, warn_ulp = 0;
   std::string json, diff, heatmap, mask;
   std::string png_encoding = "linear";
+  std::uint64_t max_pixels = model::kDefaultMaxPixels;
   bool quiet = false;
 };
 
@@ -63,8 +64,8 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
                           Output{"--mask", &args.mask, ".png"}}) {
     if (!o.path->empty()) check_output_file(o.option, *o.path, {args.a, args.b}, o.extension);
   }
-  const model::Image a = compare::read_image(args.a, encoding);
-  const model::Image b = compare::read_image(args.b, encoding);
+  const model::Image a = compare::read_image(args.a, encoding, args.max_pixels);
+  const model::Image b = compare::read_image(args.b, encoding, args.max_pixels);
   compare::require_same_size(a, args.a, b, args.b);
   const compare::Comparison comparison = compare::compare_images(a, b, thresholds);
 
@@ -93,17 +94,6 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   return comparison.verdict == compare::Verdict::kFailure ? model::kExitFail : model::kExitOk;
 }
 
-// A colour threshold: a number ≥ 0, or inf. NaN would make every comparison pass.
-const CLI::Validator kThreshold(
-    [](std::string& text) -> std::string {
-      char* end = nullptr;
-      const double value = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || std::isnan(value) || value < 0)
-        return "must be a number >= 0 or inf, got '" + text + "'";
-      return {};
-    },
-    "THRESHOLD");
-
 Runner setup(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* command = app.add_subcommand(
@@ -115,31 +105,37 @@ Runner setup(CLI::App& app) {
   command->add_option("a", args->a, "Reference image (A)")->required();
   command->add_option("b", args->b, "Image under test (B)")->required();
   command->add_option("--fail", t.fail, "Failure absolute difference threshold")
-      ->capture_default_str()->check(kThreshold);
+      ->capture_default_str()->check(number_in(model::kColourThreshold));
   command->add_option("--failrelative", t.fail_relative,
                       "Failure relative threshold, |a-b|/((|a|+|b|)/2)")
-      ->capture_default_str()->check(kThreshold);
+      ->capture_default_str()->check(number_in(model::kColourThreshold));
   command->add_option("--failpercent", t.fail_percent, "Allow this percentage of failures")
-      ->capture_default_str()->check(CLI::Range(0.0, 100.0));
+      ->capture_default_str()->check(number_in(model::kPercentRange));
   command->add_option("--hardfail", t.hard_fail, "Fail if any one value exceeds this error")
-      ->capture_default_str()->check(kThreshold);
+      ->capture_default_str()->check(number_in(model::kColourThreshold));
   command->add_option("--fail-ulp", args->fail_ulp,
                       "Also require more than this many ULPs for a value to fail (default: none)")
-      ->check(kCount);
+      ->check(number_in(model::kUlpRange));
   command->add_option("--allow-failures,--allowfailures", t.allow_failures,
                       "OK for this number of pixels to fail by any amount")
-      ->capture_default_str()->check(kCount);
+      ->capture_default_str()->check(number_in(model::kPixelCountRange));
   command->add_option("--warn", t.warn, "Warning absolute difference threshold")
-      ->capture_default_str()->check(kThreshold);
+      ->capture_default_str()->check(number_in(model::kColourThreshold));
   command->add_option("--warnrelative", t.warn_relative, "Warning relative threshold")
-      ->capture_default_str()->check(kThreshold);
+      ->capture_default_str()->check(number_in(model::kColourThreshold));
   command->add_option("--warnpercent", t.warn_percent, "Allow this percentage of warnings")
-      ->capture_default_str()->check(CLI::Range(0.0, 100.0));
+      ->capture_default_str()->check(number_in(model::kPercentRange));
   command->add_option("--hardwarn", t.hard_warn, "Warn if any one value exceeds this error")
-      ->capture_default_str()->check(kThreshold);
+      ->capture_default_str()->check(number_in(model::kColourThreshold));
   command->add_option("--warn-ulp", args->warn_ulp,
                       "Also require more than this many ULPs for a value to warn (default: none)")
-      ->check(kCount);
+      ->check(number_in(model::kUlpRange));
+  command
+      ->add_option("--max-pixels", args->max_pixels,
+                   "Refuse an image declaring more pixels than this (width × height; a side "
+                   "is at most 16384), before reading it")
+      ->capture_default_str()
+      ->check(whole_in(1, static_cast<double>(model::kMaxPixelsLimit)));
   command->add_flag("--ignore-coverage", t.ignore_coverage,
                     "Report coverage differences without failing on them");
   command->add_option("--json", args->json, "Write the full report as JSON");

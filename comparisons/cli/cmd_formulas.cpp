@@ -99,9 +99,9 @@ Runner setup(CLI::App& app) {
   command->add_option("--json", args->json, "Write the measurements as JSON to this file");
   command->add_option("--out", args->out, "Write formulas.md and formulas.json into this directory");
   command->add_option("--samples", args->options.samples, "Points per input set")
-      ->check(CLI::Range(1, 1000000));
+      ->check(whole_in(1, 1000000));
   command->add_option("--seed", args->options.seed, "Seed of every input set's stream")
-      ->check(kCount);
+      ->check(whole_in(0, 18446744073709551615.0));
   command->add_option("--only", args->options.only, "Only these formulas (by name)");
   command->add_flag("--no-timing", args->no_timing, "Skip the ns/eval column (fully deterministic output)");
   command->add_flag("--contracts", args->contracts,

@@ -22,6 +22,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace shadeproof::cli {
@@ -241,6 +242,11 @@ int run_render(const RenderArgs& args, CLI::App& command) {
 #endif
   }
   if (exit_code != model::kExitOk) return exit_code;  // nothing written
+  // The net under every backend: the loader refuses numbers outside the documented ranges,
+  // so a NaN or infinite colour left is the backend's defect (exit 70, nothing written).
+  if (const std::string problem = model::nonfinite_colour_problem(image); !problem.empty())
+    throw std::logic_error(args.backend + " rendered " + scene.name + ": " + problem +
+                           " (a defect of the backend; nothing written)");
 
   image.metadata["shadeproof:scene"] = args.scene_path;
   image.metadata["shadeproof:scene_name"] = scene.name;
@@ -254,7 +260,9 @@ Runner setup(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "render",
       "Render one scene with one backend into a float32 OpenEXR (R, G, B linear and "
-      "unclamped; A coverage; Z depth; id primitive id + 1).");
+      "unclamped; A coverage; Z depth; id primitive id + 1). Limits: 16384 pixels a side, "
+      "--max-pixels in all, 16777216 triangles per scene (docs/robustness.md). A NaN or "
+      "infinite colour in the result is a defect of the backend: exit 70, nothing written.");
   command->add_option("scene", args->scene_path, "Scene file (JSON, docs/scene-format.md)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -269,7 +277,7 @@ Runner setup(CLI::App& app) {
       ->add_option("--precision", args->precision,
                    "reference: significand bits (24 float, 53 double, 64 long double, "
                    "113 float128, any other number ≥ 16: MPFR)")
-      ->check(CLI::Range(16, 100000))
+      ->check(whole_in(16, 100000))
       ->capture_default_str();
   command
       ->add_option("--visibility", args->visibility,
@@ -287,7 +295,7 @@ Runner setup(CLI::App& app) {
                     "reference: re-evaluate a pixel sample at twice the precision; fail "
                     "(exit 1, nothing written) if any float32 value would differ");
   command->add_option("--certify-samples", args->certify_samples, "Pixels --certify checks")
-      ->check(CLI::Range(1, 1 << 30))
+      ->check(whole_in(1, 1 << 30))
       ->capture_default_str();
   command
       ->add_option("--mode", args->mode,
@@ -302,15 +310,16 @@ Runner setup(CLI::App& app) {
   command->add_option("--povray", args->povray, "povray: the POV-Ray executable")
       ->capture_default_str();
   command->add_option("--timeout", args->timeout, "povray: seconds before it is killed")
-      ->check(kSeconds)
+      ->check(seconds())
       ->capture_default_str();
   command->add_option("--threads", args->threads, "Worker threads, 0 = all cores")
-      ->check(CLI::Range(0, 1024))
+      ->check(whole_in(0, 1024))
       ->capture_default_str();
   command
       ->add_option("--max-pixels", args->max_pixels,
-                   "Refuse scenes with more pixels than this (width × height)")
-      ->check(kCount)
+                   "Refuse scenes with more pixels than this (width × height; a side is at "
+                   "most 16384)")
+      ->check(whole_in(1, static_cast<double>(model::kMaxPixelsLimit)))
       ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "Print only errors");
   return [args, command] { return run_render(*args, *command); };

@@ -88,10 +88,10 @@ Runner setup(CLI::App& app) {
   command
       ->add_option("--precision", o.truth_bits,
                    "Significand bits of the truth (113 float128; more: MPFR, slow)")
-      ->check(CLI::Range(16, 100000))
+      ->check(whole_in(16, 100000))
       ->capture_default_str();
   command->add_option("--repeat", o.repeat, "Renders per configuration; the median is reported")
-      ->check(CLI::Range(1, 1000))
+      ->check(whole_in(1, 1000))
       ->capture_default_str();
   command->add_option("--shard", o.shard, "Run slice I of N (I/N, 1 ≤ I ≤ N) of the suite");
   command->add_option("--require", args->require,
@@ -99,14 +99,14 @@ Runner setup(CLI::App& app) {
                       "cmd, povray; mesa is in no build yet; cmd: every --backend program can "
                       "be started): exit 3 otherwise, before anything is rendered");
   command->add_option("--threads", o.threads, "Worker threads, 0 = all cores")
-      ->check(CLI::Range(0, 1024))
+      ->check(whole_in(0, 1024))
       ->capture_default_str();
   command->add_option("--povray", o.povray_executable,
                       "The POV-Ray 3.7 executable (looked up on PATH unless it has a '/')")
       ->capture_default_str();
   command->add_option("--time-limit,--timeout", o.command_time_limit,
                       "cmd and povray backends: seconds per render (--timeout as in render)")
-      ->check(CLI::Range(0.001, 1e6))
+      ->check(seconds())
       ->capture_default_str();
   command->add_flag("--keep-images", o.keep_images, "Keep every EXR in OUT/scenes/<scene>/");
   command->add_option("--reuse", o.reuse_dir,

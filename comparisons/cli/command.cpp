@@ -1,9 +1,11 @@
 #include "command.hpp"
 
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/number_range.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -29,23 +31,42 @@ bool register_command(const std::string& name, int order, Setup setup) {
   return true;
 }
 
-const CLI::Validator kCount(
-    [](std::string& text) -> std::string {
-      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-        return "must be a whole number >= 0, got '" + text + "'";
-      return {};
-    },
-    "COUNT");
+namespace {
 
-const CLI::Validator kSeconds(
-    [](std::string& text) -> std::string {
-      char* end = nullptr;
-      const double value = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(value > 0) || !std::isfinite(value))
-        return "must be a number of seconds > 0, got '" + text + "'";
-      return {};
-    },
-    "SECONDS");
+// "" when `input` is a number in `range`, else the refusal. A whole number is written with
+// digits alone (an optional '-', so that -1 is refused for its range, not its spelling).
+std::string check_number(const model::NumberRange& range, const std::string& input) {
+  const std::string refusal = "must be " + range.text() + ", got '" + input + "'";
+  const std::size_t digits = input.starts_with('-') ? 1 : 0;
+  if (range.whole && (input.size() == digits ||
+                      input.find_first_not_of("0123456789", digits) != std::string::npos))
+    return refusal;
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(input.c_str(), &end);
+  if (end == input.c_str() || *end != '\0') return refusal;
+  // strtod gives ±inf both for "inf" and for an overflow such as 1e999: only the first is a
+  // number (and contains() takes it only where the range reaches it).
+  if (errno == ERANGE && std::isinf(value)) return refusal;
+  return range.contains(value) ? std::string() : refusal;
+}
+
+}  // namespace
+
+CLI::Validator number_in(const model::NumberRange& range) {
+  return CLI::Validator([range](std::string& text) { return check_number(range, text); },
+                        range.interval());
+}
+
+CLI::Validator number_in(double lo, double hi, bool lo_open) {
+  return number_in(model::NumberRange{lo, hi, lo_open, false});
+}
+
+CLI::Validator whole_in(double lo, double hi) {
+  return number_in(model::NumberRange{lo, hi, false, true});
+}
+
+CLI::Validator seconds() { return number_in(0, 1e6, /*lo_open=*/true); }
 
 void check_output_file(const std::string& option, const std::string& path,
                        const std::vector<std::string>& inputs, const std::string& extension) {

@@ -2,6 +2,8 @@
 // (cmd_<name>.cpp), so main.cpp never changes when a command is added.
 #pragma once
 
+#include "shadeproof/model/number_range.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -25,10 +27,18 @@ bool register_command(const std::string& name, int order, Setup setup);
 // (harness::totals_line), and where the reports are, on stderr.
 void print_outcome(int code, const std::string& out_dir);
 
-// A count option's check: a whole number ≥ 0 (an unsigned option would silently wrap −1).
-extern const CLI::Validator kCount;
-// A duration's check: a number of seconds > 0.
-extern const CLI::Validator kSeconds;
+// The one check of every numeric option (docs/robustness.md, "Numbers and ranges"): the
+// text must be a number — a whole number (digits, an optional '-') when `whole` — neither
+// NaN nor beyond a double (1e999), in [lo, hi] ((lo, hi] when `lo_open`). "inf" is a number
+// only where hi is inf (a threshold no error exceeds). --help shows the range after the
+// type ("FLOAT:in [0, 100]"), and the refusal names the option ("--failpercent: must be a
+// number in [0, 100], got 'nan'"); tests/comparisons/cli_numeric_options_test.cpp walks every
+// numeric option of every subcommand from that --help text.
+CLI::Validator number_in(const model::NumberRange& range);
+CLI::Validator number_in(double lo, double hi, bool lo_open = false);
+CLI::Validator whole_in(double lo, double hi);
+// Durations of every subcommand: seconds in (0, 1e6] (a process killed after 11 days at most).
+CLI::Validator seconds();
 
 // Refuses, before any work is done, an output file that cannot be written where it is named:
 // an empty path, an existing directory, a file in a directory that does not exist, one of

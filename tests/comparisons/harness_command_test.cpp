@@ -91,6 +91,27 @@ TEST(HarnessCommand, ExampleRendererAsABackend) {
   std::filesystem::remove_all(dir);
 }
 
+// The net under every backend: an image with a NaN or infinite colour is a failed render,
+// never compared (a NaN compares as no error at all under some metrics).
+TEST(HarnessCommand, NonFiniteColourIsAFailedRender) {
+  const auto dir = testing::make_temp_dir("cmd-nan");
+  write_text_file((dir / "s.json").string(), testing::tiny_scene("s", "flat", false));
+  const model::Scene scene = model::load_scene((dir / "s.json").string());
+  RenderRequest request;
+  request.scene = &scene;
+  request.scene_path = (dir / "s.json").string();
+  request.output_path = (dir / "out.exr").string();
+  for (const char* value : {"nan", "inf"}) {
+    const RenderOutcome done = render_configuration(command(testing::constant_backend("x", value)),
+                                                    request);
+    EXPECT_EQ(done.status, RenderStatus::failed) << value;
+    EXPECT_NE(done.reason.find("1024 pixels have a NaN or infinite colour, the first at x 0, y 0"),
+              std::string::npos)
+        << done.reason;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HarnessTiming, MedianMinMax) {
   const Timing odd = timing_of({3.0, 1.0, 2.0});
   EXPECT_EQ(odd.median, 2.0);

@@ -4,6 +4,8 @@
 
 #include "shadeproof/harness/configuration.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/json_read.hpp"
+#include "shadeproof/model/number_range.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -64,41 +66,52 @@ struct Reader {
     return text;
   }
 
-  double number(const json& value, const std::string& pointer, double lo, double hi) const {
-    if (!value.is_number()) fail(pointer, "expected a number");
+  // A number in `range` (model::NumberRange: the ranges `shadeproof compare` takes too).
+  double number(const json& value, const std::string& pointer,
+                const model::NumberRange& range) const {
+    if (!value.is_number()) fail(pointer, "expected " + range.text());
     const double x = value.get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) {
+    if (!range.contains(x)) {
       std::ostringstream problem;
-      problem << "expected a number in [" << lo << ", " << hi << "], got " << x;
+      problem << "expected " << range.text() << ", got " << value.dump();
       fail(pointer, problem.str());
     }
     return x;
   }
 
-  std::uint64_t count(const json& value, const std::string& pointer) const {
-    if (!value.is_number_integer() || value.get<std::int64_t>() < 0) {
-      fail(pointer, "expected a non-negative integer");
-    }
+  // A count: a whole number in `range` (a JSON integer, so that 2^64 − 1 is not rounded).
+  std::uint64_t count(const json& value, const std::string& pointer,
+                      const model::NumberRange& range) const {
+    const bool whole = value.is_number_unsigned() ||
+                       (value.is_number_integer() && value.get<std::int64_t>() >= 0);
+    if (!whole || !range.contains(static_cast<double>(value.get<std::uint64_t>())))
+      fail(pointer, "expected " + range.text() + ", got " + value.dump());
     return value.get<std::uint64_t>();
   }
 };
 
-constexpr double kInf = INFINITY;
 
 Thresholds read_thresholds(const Reader& in, const json& pair, const std::string& pointer) {
   Thresholds t;
   auto at = [&](const char* key) { return pointer + "/" + key; };
-  auto number = [&](const char* key, double hi) { return in.number(pair[key], at(key), 0, hi); };
-  auto count = [&](const char* key) { return in.count(pair[key], at(key)); };
-  if (pair.contains("fail")) t.fail = number("fail", kInf);
-  if (pair.contains("failrelative")) t.failrelative = number("failrelative", kInf);
-  if (pair.contains("failpercent")) t.failpercent = number("failpercent", 100);
-  if (pair.contains("hardfail")) t.hardfail = number("hardfail", kInf);
+  auto number = [&](const char* key, const model::NumberRange& range) {
+    return in.number(pair[key], at(key), range);
+  };
+  auto count = [&](const char* key) {
+    const bool ulps = std::string_view(key).ends_with("-ulp");
+    return in.count(pair[key], at(key), ulps ? model::kUlpRange : model::kPixelCountRange);
+  };
+  const model::NumberRange& any = model::kColourThreshold;  // ≥ 0, inf never reached in JSON
+  const model::NumberRange& percent = model::kPercentRange;
+  if (pair.contains("fail")) t.fail = number("fail", any);
+  if (pair.contains("failrelative")) t.failrelative = number("failrelative", any);
+  if (pair.contains("failpercent")) t.failpercent = number("failpercent", percent);
+  if (pair.contains("hardfail")) t.hardfail = number("hardfail", any);
   if (pair.contains("fail-ulp")) t.fail_ulp = count("fail-ulp");
-  if (pair.contains("warn")) t.warn = number("warn", kInf);
-  if (pair.contains("warnrelative")) t.warnrelative = number("warnrelative", kInf);
-  if (pair.contains("warnpercent")) t.warnpercent = number("warnpercent", 100);
-  if (pair.contains("hardwarn")) t.hardwarn = number("hardwarn", kInf);
+  if (pair.contains("warn")) t.warn = number("warn", any);
+  if (pair.contains("warnrelative")) t.warnrelative = number("warnrelative", any);
+  if (pair.contains("warnpercent")) t.warnpercent = number("warnpercent", percent);
+  if (pair.contains("hardwarn")) t.hardwarn = number("hardwarn", any);
   if (pair.contains("warn-ulp")) t.warn_ulp = count("warn-ulp");
   if (pair.contains("allow-failures")) t.allow_failures = count("allow-failures");
   if (pair.contains("allow-coverage")) t.allow_coverage = count("allow-coverage");
@@ -115,10 +128,10 @@ Thresholds read_thresholds(const Reader& in, const json& pair, const std::string
     if (!pair.contains("max-ratio")) {
       in.fail(pointer, "missing required key 'max-ratio' (a pair with 'floor' is judged by it)");
     }
-    t.max_ratio = number("max-ratio", kInf);
+    t.max_ratio = number("max-ratio", any);
     if (*t.max_ratio <= 0) in.fail(at("max-ratio"), "max-ratio must be positive");
-    if (pair.contains("floor-factor")) t.floor_factor = number("floor-factor", kInf);
-    if (pair.contains("floor-ulp")) t.floor_ulp = number("floor-ulp", kInf);
+    if (pair.contains("floor-factor")) t.floor_factor = number("floor-factor", any);
+    if (pair.contains("floor-ulp")) t.floor_ulp = number("floor-ulp", any);
     if (t.floor_factor == 0 && t.floor_ulp == 0) {
       in.fail(at("floor-ulp"), "floor-factor and floor-ulp are both 0: every error would fail");
     }
@@ -188,21 +201,8 @@ SceneGate read_scene_gate(const Reader& in, const json& entry, const std::string
   return gate;
 }
 
-}  // namespace
-
-const std::vector<PairGate>& Gate::pairs_for(const std::string& scene) const {
-  const auto it = scenes.find(scene);
-  return it == scenes.end() ? defaults.pairs : it->second.pairs;
-}
-
-Gate parse_gate(const std::string& text, const std::string& path,
-                const std::vector<std::string>& scene_names) {
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw model::InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
+Gate read_gate(const nlohmann::json& document, const std::string& path,
+               const std::vector<std::string>& scene_names) {
   const Reader in{path};
   in.expect_keys(document, "", {"version", "why", "default", "scenes"});
   if (!document.contains("version") || document["version"] != 1) {
@@ -227,12 +227,20 @@ Gate parse_gate(const std::string& text, const std::string& path,
   return gate;
 }
 
+}  // namespace
+
+const std::vector<PairGate>& Gate::pairs_for(const std::string& scene) const {
+  const auto it = scenes.find(scene);
+  return it == scenes.end() ? defaults.pairs : it->second.pairs;
+}
+
+Gate parse_gate(const std::string& text, const std::string& path,
+                const std::vector<std::string>& scene_names) {
+  return read_gate(model::parse_json(text, path), path, scene_names);
+}
+
 Gate load_gate(const std::string& path, const std::vector<std::string>& scene_names) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw model::InputError(path, "", "cannot read the gate file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_gate(text.str(), path, scene_names);
+  return read_gate(model::read_json_file(path, "gate file"), path, scene_names);
 }
 
 }  // namespace shadeproof::harness

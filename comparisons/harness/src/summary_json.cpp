@@ -4,6 +4,7 @@
 
 #include "shadeproof/harness/io_util.hpp"
 #include "shadeproof/model/errors.hpp"
+#include "shadeproof/model/json_read.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -102,6 +103,12 @@ struct In {
     if (v == "nan") return std::numeric_limits<double>::quiet_NaN();
     fail(where, "expected a number");
   }
+  // A whole number in lo..hi (a cast of 1e300 to int would be undefined).
+  int integer(const json& v, const std::string& where, int lo, int hi) const {
+    if (!v.is_number_integer() || v.get<double>() < lo || v.get<double>() > hi)
+      fail(where, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return v.get<int>();
+  }
   std::optional<double> opt(const json& v, const std::string& where) const {
     if (v.is_null()) return std::nullopt;
     return num(v, where);
@@ -182,7 +189,7 @@ RenderRecord read_render(const In& in, const json& v, const std::string& w) {
   r.timing.median = in.num(in.at(t, "median", w + "/timing"), w + "/timing/median");
   r.timing.min = in.num(in.at(t, "min", w + "/timing"), w + "/timing/min");
   r.timing.max = in.num(in.at(t, "max", w + "/timing"), w + "/timing/max");
-  r.timing.repeats = static_cast<int>(in.num(in.at(t, "repeats", w + "/timing"), w));
+  r.timing.repeats = in.integer(in.at(t, "repeats", w + "/timing"), w + "/timing/repeats", 0, 1000);
   r.preview = in.str(in.at(v, "preview", w), w + "/preview");
   r.image = in.str(in.at(v, "image", w), w + "/image");
   const json& error = in.at(v, "error", w);
@@ -210,8 +217,8 @@ SceneRecord read_scene(const In& in, const json& v, const std::string& w) {
   SceneRecord s;
   s.name = in.str(in.at(v, "name", w), w + "/name");
   s.file = in.str(in.at(v, "file", w), w + "/file");
-  s.width = static_cast<int>(in.num(in.at(v, "width", w), w + "/width"));
-  s.height = static_cast<int>(in.num(in.at(v, "height", w), w + "/height"));
+  s.width = in.integer(in.at(v, "width", w), w + "/width", 0, 1 << 20);
+  s.height = in.integer(in.at(v, "height", w), w + "/height", 0, 1 << 20);
   s.error = in.str(in.at(v, "error", w), w + "/error");
   s.plot = in.str(in.at(v, "plot", w), w + "/plot");
   s.verdict = parse_verdict(in, in.str(in.at(v, "verdict", w), w + "/verdict"), w + "/verdict");
@@ -267,19 +274,14 @@ std::string summary_to_json(const Summary& s) {
 }
 
 Summary summary_from_json(const std::string& text, const std::string& path) {
-  json v;
-  try {
-    v = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw model::InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
+  const json v(model::parse_json(text, path));
   const In in{path};
   Summary s;
-  s.schema = static_cast<int>(in.num(in.at(v, "schema", ""), "/schema"));
+  s.schema = in.integer(in.at(v, "schema", ""), "/schema", 0, 1 << 20);
   if (s.schema != 1) in.fail("/schema", "unsupported schema " + std::to_string(s.schema));
   s.suite = in.str(in.at(v, "suite", ""), "/suite");
   s.gate = in.str(in.at(v, "gate", ""), "/gate");
-  s.truth_bits = static_cast<int>(in.num(in.at(v, "truth_bits", ""), "/truth_bits"));
+  s.truth_bits = in.integer(in.at(v, "truth_bits", ""), "/truth_bits", 0, 1 << 20);
   s.shard = in.str(in.at(v, "shard", ""), "/shard");
   s.merged_from = in.strings(in.at(v, "merged_from", ""), "/merged_from");
   const json& configurations = in.array(in.at(v, "configurations", ""), "/configurations");
