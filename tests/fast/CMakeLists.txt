@@ -10,7 +10,8 @@ add_executable(fast_tests
   setup_test.cpp
   vertices_test.cpp
   binning_test.cpp
-  kernel_test.cpp)
+  kernel_test.cpp
+  range_edges_test.cpp)
 # clip_test.cpp, span_test.cpp, setup_test.cpp, vertices_test.cpp and binning_test.cpp
 # check internal functions of the set-up and the rasterizer directly (fast/src/clip.hpp,
 # span.hpp, vertex_math.hpp, binning.cpp).
