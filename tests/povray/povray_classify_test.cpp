@@ -25,6 +25,13 @@ void polynomial(model::Scene& s, double k0, double k1, double k2, bool clamp = f
 
 const Row kTable[] = {
     {"base camera", [](model::Scene&) {}, "camera", Fidelity::exact},
+    // A field of view the reference renders but POV-Ray's camera cannot take (its direction
+    // 1/(2·tan(fov/2)) overflows at 1e-320°): not expressible, where the exporter crashed.
+    {"tiny fov", [](model::Scene& s) { s.camera.fov_y_deg = 1e-320; }, "camera",
+     Fidelity::not_expressible},
+    {"small fov", [](model::Scene& s) { s.camera.fov_y_deg = 1e-12; }, "camera",
+     Fidelity::not_expressible},
+    {"narrow fov", [](model::Scene& s) { s.camera.fov_y_deg = 1e-6; }, "camera", Fidelity::exact},
     {"k0+k1·d", [](model::Scene&) {}, "attenuation 1/(k0+k1·d) on light 0", Fidelity::exact},
     {"k0+k2·d²", [](model::Scene& s) { polynomial(s, 1, 0, 0.25); },
      "attenuation 1/(k0+k2·d²) on light 0", Fidelity::exact},
@@ -189,6 +196,20 @@ TEST(PovrayClassify, RenderRefusesANotExpressibleTermNamingIt) {
     FAIL() << "expected NotExpressible";
   } catch (const model::NotExpressible& e) {
     EXPECT_NE(std::string(e.what()).find("Cook–Torrance"), std::string::npos) << e.what();
+  }
+}
+
+// The exporter writes every scene it is given, a not-expressible one too (render() refuses
+// it first): a tiny fov no longer ends in a non-finite number (exit 70).
+TEST(PovrayClassify, TinyFovIsRefusedAndStillExports) {
+  auto scene = tiny_scene();
+  scene.camera.fov_y_deg = 1e-320;
+  EXPECT_NO_THROW(export_sdl(scene));
+  try {
+    render(scene, Options{});
+    FAIL() << "expected NotExpressible";
+  } catch (const model::NotExpressible& e) {
+    EXPECT_NE(std::string(e.what()).find("camera"), std::string::npos) << e.what();
   }
 }
 

@@ -23,12 +23,11 @@ using detail::integer;
 using detail::number;
 using detail::vector3;
 
-void write_camera(std::ostream& out, const model::Camera& camera) {
+void write_camera(std::ostream& out, const model::Camera& camera, double direction_length) {
   const double aspect = static_cast<double>(camera.width) / camera.height;
-  const double half_angle = camera.fov_y_deg * (std::numbers::pi / 180.0) / 2;
   out << "camera {\n  perspective\n  location " << vector3(camera.eye) << "\n  right <"
       << number(-aspect) << ", 0, 0>\n  up <0, 1, 0>\n  direction <0, 0, "
-      << number(1.0 / (2.0 * std::tan(half_angle))) << ">\n  sky " << vector3(camera.up)
+      << number(direction_length) << ">\n  sky " << vector3(camera.up)
       << "\n  look_at " << vector3(camera.target) << "\n}\n";
 }
 
@@ -155,7 +154,7 @@ std::string export_sdl(const model::Scene& scene) {
       << "global_settings {\n  assumed_gamma 1.0\n  ambient_light rgb "
       << vector3(mapping.ambient_light) << "\n  max_trace_level "
       << integer(scene.max_trace_depth) << "\n  adc_bailout 0\n}\n";
-  write_camera(out, scene.camera);
+  write_camera(out, scene.camera, mapping.direction_length);
   // Transmit 1: camera rays that miss everything get alpha 0 (+UA), which becomes coverage 0;
   // secondary rays never reach the background (the enclosing sphere catches them), so a
   // covered pixel's alpha is 1 even behind glass (PovrayFacts.AlphaIsCoverage...).

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <limits>
 
 namespace shadeproof::povray::detail {
@@ -95,11 +97,35 @@ void map_environment(const model::Scene& scene, Mapping& mapping) {
   }
 }
 
+namespace {
+
+std::string degrees_text(double degrees) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", degrees);
+  return buffer;
+}
+
+}  // namespace
+
+double camera_direction_length(const model::Camera& camera) {
+  const double half_angle = camera.fov_y_deg * (std::numbers::pi / 180.0) / 2;
+  return 1.0 / (2.0 * std::tan(half_angle));
+}
+
 Mapping map_scene(const model::Scene& scene) {
   Mapping mapping;
-  mapping.terms.push_back({"camera (pixel-centre rays)", Fidelity::exact,
-                           "right <−W/H,0,0>, up <0,1,0>, direction <0,0,1/(2·tan(fov_y/2))>, "
-                           "sky up, look_at target: the same ray per pixel centre"});
+  mapping.direction_length = camera_direction_length(scene.camera);
+  if (!(mapping.direction_length <= kMaxDirectionLength)) {
+    mapping.terms.push_back({"camera (pixel-centre rays)", Fidelity::not_expressible,
+                             "fov_y " + degrees_text(scene.camera.fov_y_deg) +
+                                 "° makes POV-Ray's direction longer than 1e12 (fov_y below "
+                                 "about 1e-10°)"});
+    mapping.direction_length = 1;
+  } else {
+    mapping.terms.push_back({"camera (pixel-centre rays)", Fidelity::exact,
+                             "right <−W/H,0,0>, up <0,1,0>, direction <0,0,1/(2·tan(fov_y/2))>, "
+                             "sky up, look_at target: the same ray per pixel centre"});
+  }
   mapping.terms.push_back({"near and far planes", Fidelity::exact,
                            "POV-Ray has none; nor has the reference's raycast visibility, the "
                            "one POV-Ray is compared with (geometry crossing them is seen alike)"});

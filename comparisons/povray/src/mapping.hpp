@@ -46,8 +46,17 @@ struct PovFinish {
   bool interior = false;
 };
 
+// |direction| = 1/(2·tan(fov_y/2)) of the camera (export_sdl.cpp), the length written.
+double camera_direction_length(const model::Camera& camera);
+// The longest direction written: beyond it (fov_y below about 1e-10°) POV-Ray's camera, whose
+// tolerances are absolute (1e-10), is not trusted, and 1/(2·tan) overflows for fov_y of 1e-320.
+constexpr double kMaxDirectionLength = 1e12;
+
 struct Mapping {
   Color ambient_light{0, 0, 0};
+  // camera_direction_length of the scene's camera; 1 where that is not expressible (a
+  // camera term says so, and render() refuses the scene before exporting it).
+  double direction_length = 1;
   std::vector<PovLight> lights;
   std::vector<PovFinish> finishes;  // parallel to scene.materials
   bool environment_sphere = false;  // secondary rays see an enclosing no_image sphere
