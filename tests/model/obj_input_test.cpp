@@ -78,10 +78,18 @@ TEST(ObjInput, AFaceOfTwoHundredThousandVerticesIsFanned) {
   std::string text;
   for (int i = 0; i < n; ++i) {
     const double a = 2 * 3.141592653589793 * i / n;
-    text += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "…" + std::string here.
+    text += "v ";
+    text += std::to_string(std::cos(a));
+    text += ' ';
+    text += std::to_string(std::sin(a));
+    text += " 0\n";
   }
   text += "f";
-  for (int i = 1; i <= n; ++i) text += " " + std::to_string(i);
+  for (int i = 1; i <= n; ++i) {
+    text += ' ';
+    text += std::to_string(i);
+  }
   text += "\n";
   LoadStats stats;
   const Scene s = parse(scene_with_obj(write_obj("big_face.obj", text)), {}, &stats);
@@ -114,6 +122,33 @@ TEST(ObjInput, GeneratedShapesOverTheTriangleBudgetAreRefused) {
   expect_refused(with(minimal_scene(), "/objects/0/shape",
                       {{"type", "uv_sphere"}, {"stacks", 65536}, {"slices", 65536}}),
                  "/objects/0/shape", budget);
+}
+
+// The budget counts every mesh of the scene: a lower budget (LoadOptions::max_triangles)
+// shows it without making 16 Mi triangles. A generated shape is refused at its pointer, an
+// OBJ file at the face line that passes what is left.
+TEST(ObjInput, TheBudgetCountsEveryMeshOfTheScene) {
+  json scene = minimal_scene();
+  scene["objects"].push_back({{"shape", {{"type", "cube"}}}, {"material", "white"}});
+  LoadOptions options;
+  options.max_triangles = 23;
+  expect_refused(scene, "/objects/1/shape",
+                 "would make 12 triangles, over the scene's budget of 23 (12 used before this shape)",
+                 options);
+  options.max_triangles = 24;
+  EXPECT_EQ(parse(scene, options).objects.size(), 2u);
+
+  const std::string obj = write_obj("two_faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+  scene["objects"][1]["shape"] = {{"type", "obj"}, {"path", obj}};
+  options.max_triangles = 13;
+  try {
+    parse(scene, options);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), obj);
+    EXPECT_EQ(e.where(), "line 6");
+    EXPECT_NE(e.problem().find("more than 1 triangles"), std::string::npos) << e.problem();
+  }
 }
 
 }  // namespace

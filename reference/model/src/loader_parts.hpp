@@ -23,10 +23,11 @@ Environment read_environment(const JsonField& environment);
 Light read_light(const JsonField& light);
 // The "materials" object, in the order nlohmann iterates it (sorted by name).
 std::vector<Material> read_materials(const JsonField& materials);
-// Object i of "objects"; `base_dir` resolves OBJ paths.
+// Object i of "objects"; `base_dir` resolves OBJ paths. Its triangles are counted in
+// stats.triangles, refused past `max_triangles` in all.
 Object read_object(const JsonField& object, std::size_t index,
                    const std::vector<Material>& materials, const std::string& base_dir,
-                   LoadStats& stats);
+                   std::uint64_t max_triangles, LoadStats& stats);
 // An object's "transform": world = T·R·S·object, or an explicit affine matrix.
 Mat4 read_transform(const JsonField& transform);
 

@@ -45,20 +45,29 @@ bool shape_type_is(const JsonField& shape, std::string_view name) {
 // scene's triangle budget (kMaxSceneTriangles) bounds their products.
 constexpr int kMaxSegments = 1 << 16;
 
+// The scene's triangle budget and what the shapes read so far used of it.
+struct Budget {
+  std::uint64_t max_triangles;
+  LoadStats& stats;
+  std::uint64_t left() const { return max_triangles - stats.triangles; }
+};
+
 // Counts `count` more triangles against the scene's budget before they are generated.
-void reserve_triangles(const JsonField& shape, LoadStats& stats, std::uint64_t count) {
-  if (count > kMaxSceneTriangles - stats.triangles)
+void reserve_triangles(const JsonField& shape, const Budget& budget, std::uint64_t count) {
+  if (count > budget.left())
     shape.fail("would make " + std::to_string(count) + " triangles, over the scene's budget of " +
-               std::to_string(kMaxSceneTriangles) + " (" + std::to_string(stats.triangles) +
-               " used before this shape)");
-  stats.triangles += count;
+               std::to_string(budget.max_triangles) + " (" +
+               std::to_string(budget.stats.triangles) + " used before this shape)");
+  budget.stats.triangles += count;
 }
 
 std::uint64_t twice(std::uint64_t a, std::uint64_t b) { return 2 * a * b; }
 
 // Fills object.mesh (or the analytic sphere) from "shape"; returns its type.
 ShapeType read_shape(const JsonField& field, Object& object, const std::string& base_dir,
-                     bool want_file_normals, const JsonField& normals_field, LoadStats& stats) {
+                     bool want_file_normals, const JsonField& normals_field,
+                     const Budget& budget) {
+  LoadStats& stats = budget.stats;
   if (!field.value().is_object()) field.fail("expected an object, got " + json_kind(field.value()));
   const auto type = static_cast<ShapeType>(field.required("type").choice(
       {kShapeTypes[0], kShapeTypes[1], kShapeTypes[2], kShapeTypes[3], kShapeTypes[4], kShapeTypes[5]}));
@@ -70,7 +79,7 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
       const std::string path = (std::filesystem::path(base_dir) / relative).string();
       if (const std::string problem = obj_file_problem(path); !problem.empty())
         path_field.fail("cannot read OBJ file '" + path + "': " + problem);
-      ObjMesh obj = load_obj(path, kMaxSceneTriangles - stats.triangles);
+      ObjMesh obj = load_obj(path, budget.left());
       stats.triangles += obj.mesh.triangles.size();
       if (want_file_normals && obj.first_line_without_normals != 0)
         normals_field.fail("\"file\" needs a normal on every face vertex, but '" + path +
@@ -86,7 +95,7 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
       const double radius = positive_or(field, "radius", 1.0);
       const int stacks = integer_or(field, "stacks", 2, kMaxSegments, 16);
       const int slices = integer_or(field, "slices", 3, kMaxSegments, 32);
-      reserve_triangles(field, stats, twice(static_cast<std::uint64_t>(slices),
+      reserve_triangles(field, budget, twice(static_cast<std::uint64_t>(slices),
                                             static_cast<std::uint64_t>(stacks) - 1));
       object.mesh = uv_sphere(radius, stacks, slices);
       break;
@@ -97,14 +106,14 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
                                           : std::array<double, 2>{1, 1};
       const auto div = field.has("divisions") ? count_pair(field.required("divisions"))
                                               : std::array<int, 2>{1, 1};
-      reserve_triangles(field, stats, twice(static_cast<std::uint64_t>(div[0]),
+      reserve_triangles(field, budget, twice(static_cast<std::uint64_t>(div[0]),
                                             static_cast<std::uint64_t>(div[1])));
       object.mesh = plane(size[0], size[1], div[0], div[1]);
       break;
     }
     case ShapeType::cube:
       field.expect_object({"type", "size"});
-      reserve_triangles(field, stats, 12);
+      reserve_triangles(field, budget, 12);
       object.mesh = cube(positive_or(field, "size", 1.0));
       break;
     case ShapeType::torus: {
@@ -119,7 +128,7 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
                    format_number(major) + "): give minor_radius");
       const int major_segments = integer_or(field, "major_segments", 3, kMaxSegments, 48);
       const int minor_segments = integer_or(field, "minor_segments", 3, kMaxSegments, 24);
-      reserve_triangles(field, stats, twice(static_cast<std::uint64_t>(major_segments),
+      reserve_triangles(field, budget, twice(static_cast<std::uint64_t>(major_segments),
                                             static_cast<std::uint64_t>(minor_segments)));
       object.mesh = torus(major, minor, major_segments, minor_segments);
       break;
@@ -139,7 +148,7 @@ ShapeType read_shape(const JsonField& field, Object& object, const std::string& 
 
 Object read_object(const JsonField& field, std::size_t index,
                    const std::vector<Material>& materials, const std::string& base_dir,
-                   LoadStats& stats) {
+                   std::uint64_t max_triangles, LoadStats& stats) {
   field.expect_object({"name", "shape", "material", "transform", "shading", "normals",
                        "vertex_weighting", "interpolation", "cull"});
   Object object;
@@ -172,7 +181,8 @@ Object read_object(const JsonField& field, std::size_t index,
   if (object.normals == NormalSource::file && !is_obj)
     normals.fail("\"file\" needs an \"obj\" shape with normals");
 
-  read_shape(shape, object, base_dir, object.normals == NormalSource::file, normals, stats);
+  read_shape(shape, object, base_dir, object.normals == NormalSource::file, normals,
+             Budget{max_triangles, stats});
 
   if (object.kind == ObjectKind::sphere || is_sphere) {
     if (const auto t = field.find("transform"))

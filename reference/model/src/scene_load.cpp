@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -107,7 +108,8 @@ Scene read_scene(const JsonField& root, const std::string& path, const std::stri
   if (n == 0) objects.fail("must hold at least one object");
   for (std::size_t i = 0; i < n; ++i)
     scene.objects.push_back(
-        read_object(objects.element(i), i, scene.materials, base_dir, stats));
+        read_object(objects.element(i), i, scene.materials, base_dir,
+                    std::min(options.max_triangles, kMaxSceneTriangles), stats));
   return scene;
 }
 

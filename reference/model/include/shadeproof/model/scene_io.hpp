@@ -9,15 +9,17 @@
 
 namespace shadeproof::model {
 
-struct LoadOptions {
-  // Refuse scenes with more pixels than this (width·height); at most kMaxPixelsLimit.
-  std::uint64_t max_pixels = kDefaultMaxPixels;
-};
-
 // The most triangles a scene may hold, all its meshes together (generated and OBJ): counted
 // before any is generated or read, so that 65536 × 65536 segments are refused, not allocated.
 // About 1.3 GB of mesh data in double; docs/robustness.md.
 constexpr std::uint64_t kMaxSceneTriangles = std::uint64_t{1} << 24;
+
+struct LoadOptions {
+  // Refuse scenes with more pixels than this (width·height); at most kMaxPixelsLimit.
+  std::uint64_t max_pixels = kDefaultMaxPixels;
+  // Refuse scenes with more triangles than this; a larger value is kMaxSceneTriangles.
+  std::uint64_t max_triangles = kMaxSceneTriangles;
+};
 
 struct LoadStats {
   std::uint64_t zero_area_triangles = 0;  // skipped at load (degenerate in object space)
