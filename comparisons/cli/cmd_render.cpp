@@ -243,8 +243,8 @@ int run_render(const RenderArgs& args, CLI::App& command) {
   }
   if (exit_code != model::kExitOk) return exit_code;  // nothing written
   // The net under every backend: the loader refuses numbers outside the documented ranges,
-  // so a NaN or infinite colour left is the backend's defect (exit 70, nothing written).
-  if (const std::string problem = model::nonfinite_colour_problem(image); !problem.empty())
+  // so a NaN or -inf colour left is the backend's defect (exit 70, nothing written).
+  if (const std::string problem = model::undefined_colour_problem(image); !problem.empty())
     throw std::logic_error(args.backend + " rendered " + scene.name + ": " + problem +
                            " (a defect of the backend; nothing written)");
 
@@ -261,8 +261,8 @@ Runner setup(CLI::App& app) {
       "render",
       "Render one scene with one backend into a float32 OpenEXR (R, G, B linear and "
       "unclamped; A coverage; Z depth; id primitive id + 1). Limits: 16384 pixels a side, "
-      "--max-pixels in all, 16777216 triangles per scene (docs/robustness.md). A NaN or "
-      "infinite colour in the result is a defect of the backend: exit 70, nothing written.");
+      "--max-pixels in all, 16777216 triangles per scene (docs/robustness.md). A NaN colour "
+      "in the result is a defect of the backend: exit 70, nothing written.");
   command->add_option("scene", args->scene_path, "Scene file (JSON, docs/scene-format.md)")
       ->required()
       ->check(CLI::ExistingFile);

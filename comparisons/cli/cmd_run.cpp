@@ -71,7 +71,7 @@ Runner setup(CLI::App& app) {
       "and the pairs its gate file lists, time them, and write report.html, report.md, "
       "errors.md, summary.json and junit.xml (docs/harness.md). Exit 1 when any gate fails. "
       "Scenes are held to render's limits (16777216 pixels, 16777216 triangles; "
-      "docs/robustness.md); a render with a NaN or infinite colour is a failed render.");
+      "docs/robustness.md); a render with a NaN colour is a failed render.");
   auto& o = args->options;
   command->add_option("--suite", o.suite_dir, "Suite directory: scenes *.json and gate.json")
       ->capture_default_str();

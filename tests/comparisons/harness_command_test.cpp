@@ -91,8 +91,9 @@ TEST(HarnessCommand, ExampleRendererAsABackend) {
   std::filesystem::remove_all(dir);
 }
 
-// The net under every backend: an image with a NaN or infinite colour is a failed render,
-// never compared (a NaN compares as no error at all under some metrics).
+// The net under every backend: an image with a NaN or -inf colour is a failed render, never
+// compared (a NaN compares as no error at all under some metrics). +inf is the float32
+// rounding of a value beyond 3.4e38: a render like any other, for the comparison to judge.
 TEST(HarnessCommand, NonFiniteColourIsAFailedRender) {
   const auto dir = testing::make_temp_dir("cmd-nan");
   write_text_file((dir / "s.json").string(), testing::tiny_scene("s", "flat", false));
@@ -101,14 +102,17 @@ TEST(HarnessCommand, NonFiniteColourIsAFailedRender) {
   request.scene = &scene;
   request.scene_path = (dir / "s.json").string();
   request.output_path = (dir / "out.exr").string();
-  for (const char* value : {"nan", "inf"}) {
+  for (const char* value : {"nan", "-inf"}) {
     const RenderOutcome done = render_configuration(command(testing::constant_backend("x", value)),
                                                     request);
     EXPECT_EQ(done.status, RenderStatus::failed) << value;
-    EXPECT_NE(done.reason.find("1024 pixels have a NaN or infinite colour, the first at x 0, y 0"),
+    EXPECT_NE(done.reason.find("1024 pixels have a NaN or -inf colour, the first at x 0, y 0"),
               std::string::npos)
         << done.reason;
   }
+  const RenderOutcome overflow =
+      render_configuration(command(testing::constant_backend("x", "inf")), request);
+  EXPECT_EQ(overflow.status, RenderStatus::rendered) << overflow.reason;
   std::filesystem::remove_all(dir);
 }
 

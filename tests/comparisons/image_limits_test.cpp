@@ -126,3 +126,22 @@ TEST(ImageLimits, CompareRefusesThemWithExitTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+using shadeproof::model::Image;
+
+// The net under every render (docs/robustness.md): NaN and -inf are undefined colours, +inf
+// is float32's rounding of a value beyond 3.4e38, and depth is not a colour.
+TEST(ColourNet, NanAndMinusInfAreUndefinedPlusInfIsNot) {
+  Image image = shadeproof::test::flat_image(4, 3, 0.5f, 0.5f, 0.5f, 1);
+  image.depth[0] = INFINITY;
+  image.r[1] = INFINITY;
+  EXPECT_EQ(shadeproof::model::undefined_colour_problem(image), "");
+  image.g[6] = NAN;       // x 2, y 1
+  image.b[11] = -INFINITY;
+  EXPECT_EQ(shadeproof::model::undefined_colour_problem(image),
+            "2 pixels have a NaN or -inf colour, the first at x 2, y 1");
+}
+
+}  // namespace

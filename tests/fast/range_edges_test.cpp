@@ -1,6 +1,7 @@
 // The fast path at the edges of the scene format's documented ranges (docs/robustness.md,
 // "Numbers and ranges"): shininess 1e6, roughness 0.001, ior 0.01 and 100, attenuation
-// coefficients 1e-9 and 1e9, on every target in both modes, renders finite colours only.
+// coefficients 1e-9 and 1e9, colours, intensities and weights 1e6 (all at once too), on
+// every target in both modes, renders finite colours only.
 // Beyond these edges the loader refuses the scene (tests/model/scene_refusal_test.cpp): at
 // 1e308, 1e-300 and 1e-308 the float32 arithmetic wrote NaN where the reference wrote
 // numbers.
@@ -10,6 +11,8 @@
 #include "shadeproof/model/scene_io.hpp"
 
 #include <nlohmann/json.hpp>
+
+#include <cmath>
 
 namespace shadeproof::fast::testing {
 namespace {
@@ -30,6 +33,16 @@ json edge_scene(const json& material, const json& attenuation) {
                  "shading": "gouraud", "transform": {"translate": [0, -1, 0]}}]})");
   scene["materials"]["m"].update(material);
   scene["lights"][0]["attenuation"] = attenuation;
+  if (material.contains("emission")) {  // the brightest lights and environment too
+    for (json& light : scene["lights"]) {
+      light["color"] = {1e6, 1e6, 1e6};
+      for (const char* k : {"ambient_intensity", "diffuse_intensity", "specular_intensity"})
+        light[k] = 1e6;
+    }
+    scene["ambient"] = {1e6, 1e6, 1e6};
+    scene["environment"] = {{"type", "sky"}, {"zenith", {1e6, 1e6, 1e6}}, {"horizon", {1e6, 1e6, 1e6}},
+                            {"ground", {1e6, 1e6, 1e6}}, {"checker", {1e6, 1e6, 1e6}}};
+  }
   return scene;
 }
 
@@ -56,6 +69,13 @@ std::vector<Edge> edges() {
       {"k0_min", json::object(), {{"k0", 1e-9}}},
       {"k_max", json::object(), {{"k0", 1e9}, {"k1", 1e9}, {"k2", 1e9}}},
       {"k2_min", json::object(), {{"k0", 0}, {"k2", 1e-9}}},
+      // Every factor at its largest at once: colours, weights and the attenuation 1/k0.
+      {"everything_at_once",
+       with(ct, {{"ambient", {1e6, 1e6, 1e6}}, {"diffuse", {1e6, 1e6, 1e6}},
+                 {"specular", {1e6, 1e6, 1e6}}, {"emission", {1e6, 1e6, 1e6}}, {"reflect", 1e6},
+                 {"refract", 1e6}, {"ior", 100},
+                 {"cook_torrance", {{"roughness", 1e-3}, {"distribution", "ggx"}, {"fresnel", "exact"}}}}),
+       {{"k0", 1e-9}}},
   };
 }
 
@@ -68,7 +88,9 @@ TEST_P(RangeEdges, RenderFiniteColours) {
         model::parse_scene(edge_scene(edge.material, edge.attenuation).dump(), edge.name, ".");
     for (const Mode mode : {Mode::accurate, Mode::fast}) {
       const model::Image image = render(scene, options(mode));
-      EXPECT_EQ(model::nonfinite_colour_problem(image), "") << (mode == Mode::fast ? "fast" : "accurate");
+      for (std::size_t i = 0; i < image.pixel_count(); ++i)
+        ASSERT_TRUE(std::isfinite(image.r[i]) && std::isfinite(image.g[i]) && std::isfinite(image.b[i]))
+            << (mode == Mode::fast ? "fast" : "accurate") << ", pixel " << i;
     }
   }
 }

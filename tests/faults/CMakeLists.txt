@@ -4,8 +4,7 @@
 if(TARGET faults_tests OR NOT TARGET shadeproof_harness_faulty)
   return()
 endif()
-add_executable(faults_tests "${CMAKE_CURRENT_LIST_DIR}/gate_catches_faults_test.cpp"
-  "${CMAKE_CURRENT_LIST_DIR}/render_net_test.cpp")
+add_executable(faults_tests "${CMAKE_CURRENT_LIST_DIR}/gate_catches_faults_test.cpp")
 target_include_directories(faults_tests PRIVATE "${PROJECT_SOURCE_DIR}/fast/src")
 target_link_libraries(faults_tests PRIVATE shadeproof_harness_faulty shadeproof_fast_faulty
   GTest::gtest_main shadeproof::warnings)

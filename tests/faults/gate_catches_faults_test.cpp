@@ -78,11 +78,11 @@ Caught read_run(const fs::path& out) {
     if (scene.verdict == harness::Verdict::fail) c.scenes.push_back(scene.name);
     for (const auto& r : scene.renders) {
       const bool reference = r.configuration == "truth" || r.configuration == "reference-f32in";
-      // A render refused for a NaN or infinite colour (docs/robustness.md) is the fault
+      // A render refused for a NaN or -inf colour (docs/robustness.md) is the fault
       // caught by the render itself: its pairs fail like any failed render's. Any other
       // failure is a problem of the run, not a catch.
-      const bool nonfinite = r.reason.find("NaN or infinite colour") != std::string::npos;
-      if (r.status == harness::RenderStatus::failed && !nonfinite) {
+      const bool undefined = r.reason.find("NaN or -inf colour") != std::string::npos;
+      if (r.status == harness::RenderStatus::failed && !undefined) {
         c.problems.push_back(scene.name + "/" + r.configuration + " failed: " + r.reason);
       } else if (reference && r.reason.rfind("reused from ", 0) != 0) {
         c.problems.push_back(scene.name + "/" + r.configuration + " not reused: " + r.reason);

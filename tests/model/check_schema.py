@@ -28,7 +28,7 @@ REJECTED_BY_SCHEMA = [
     "texture_one_color", "texture_color_negative", "texture_size_zero",
     "texture_without_colors", "unknown_key_texture", "ior_huge", "ct_ior_tiny", "ct_ior_huge",
     "shininess_huge", "roughness_tiny", "attenuation_k0_tiny", "attenuation_k2_huge",
-    "shape_type_number", "shape_type_null", "shape_type_array",
+    "shape_type_number", "shape_type_null", "shape_type_array", "colour_huge", "intensity_huge",
 ]
 # Defects only the loader can see: they relate two values, need the OBJ file, or are below
 # the level of JSON values (syntax, duplicate keys, a number that overflows a double).

@@ -86,6 +86,8 @@ const BadFixture kBadFixtures[] = {
     {"roughness_tiny", "/materials/white/cook_torrance/roughness", "must be in [0.001, 1], got 1e-300"},
     {"attenuation_k0_tiny", "/lights/0/attenuation/k0", "must be 0 or in [1e-9, 1e9], got 1e-308"},
     {"attenuation_k2_huge", "/lights/0/attenuation/k2", "must be 0 or in [1e-9, 1e9], got 1e+300"},
+    {"colour_huge", "/materials/white/diffuse/1", "a colour component must be <= 1e+06, got 1e+07"},
+    {"intensity_huge", "/lights/0/diffuse_intensity", "must be in [0, 1e+06], got 1e+30"},
     // A "type" that is no string: refused where it is, not a crash.
     {"shape_type_number", "/objects/0/shape/type", "expected one of: obj, uv_sphere"},
     {"shape_type_null", "/objects/0/shape/type", "got null"},

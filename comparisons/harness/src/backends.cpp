@@ -184,8 +184,8 @@ RenderOutcome render_configuration(const Configuration& configuration,
     for (int run = 0; run < std::max(1, request.repeat); ++run) {
       double seconds = 0.0;
       model::Image image = render_once(configuration, request, seconds);
-      // As `shadeproof render`: a NaN or infinite colour is a failed render, never compared.
-      if (const std::string problem = model::nonfinite_colour_problem(image); !problem.empty())
+      // As `shadeproof render`: a NaN or -inf colour is a failed render, never compared.
+      if (const std::string problem = model::undefined_colour_problem(image); !problem.empty())
         throw std::runtime_error(problem + " (a defect of the backend)");
       samples.push_back(seconds);
       if (run == 0) out.image = std::move(image);

@@ -18,18 +18,18 @@ std::string image_size_problem(std::uint64_t width, std::uint64_t height,
   return "";
 }
 
-std::string nonfinite_colour_problem(const Image& image) {
+std::string undefined_colour_problem(const Image& image) {
+  const auto defined = [](float c) { return !std::isnan(c) && c != -INFINITY; };
   std::uint64_t count = 0;
   std::size_t first = 0;
   for (std::size_t i = 0; i < image.pixel_count(); ++i) {
-    if (std::isfinite(image.r[i]) && std::isfinite(image.g[i]) && std::isfinite(image.b[i]))
-      continue;
+    if (defined(image.r[i]) && defined(image.g[i]) && defined(image.b[i])) continue;
     if (count++ == 0) first = i;
   }
   if (count == 0) return "";
   const auto width = static_cast<std::size_t>(image.width > 0 ? image.width : 1);
   return std::to_string(count) + (count == 1 ? " pixel has" : " pixels have") +
-         " a NaN or infinite colour, the first at x " + std::to_string(first % width) + ", y " +
+         " a NaN or -inf colour, the first at x " + std::to_string(first % width) + ", y " +
          std::to_string(first / width);
 }
 

@@ -144,10 +144,13 @@ Vec3 JsonField::vec3() const {
 
 Color JsonField::color() const {
   const Vec3 v = vec3();
-  for (std::size_t i = 0; i < 3; ++i)
-    if (!(v[static_cast<Eigen::Index>(i)] >= 0))
-      element(i).fail("a colour component must be >= 0, got " +
-                      format_number(v[static_cast<Eigen::Index>(i)]));
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double c = v[static_cast<Eigen::Index>(i)];
+    if (!(c >= 0)) element(i).fail("a colour component must be >= 0, got " + format_number(c));
+    if (c > kMaxColour)
+      element(i).fail("a colour component must be <= " + format_number(kMaxColour) + ", got " +
+                      format_number(c));
+  }
   return v;
 }
 

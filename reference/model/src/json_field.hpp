@@ -61,11 +61,16 @@ class JsonField {
   // One of `names`, returned as its index ("must be one of: flat, gouraud, phong; got 'x'").
   int choice(std::initializer_list<std::string_view> names) const;
 
-  // Arrays of exactly 3 finite numbers; colours also need every component >= 0.
+  // Arrays of exactly 3 finite numbers; colours also need every component in
+  // [0, kMaxColour].
   Vec3 vec3() const;
   Color color() const;
 
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  // The largest colour component and light intensity: with every other factor at the edge
+  // of its range (an attenuation of 1e9, a Cook–Torrance peak of 3e5), a pixel stays far
+  // below float32's 3.4e38, so no backend overflows to inf on an accepted scene.
+  static constexpr double kMaxColour = 1e6;
 
  private:
   const json* value_;

@@ -50,9 +50,13 @@ void read_light_colours(const JsonField& field, Light& light) {
           "'ambient_intensity', 'diffuse_intensity', 'specular_intensity', or the three "
           "colours alone)");
     const Color color = field.required("color").color();
-    const double ambient = field.has(intensities[0]) ? field.required(intensities[0]).non_negative() : 0.0;
-    const double diffuse = field.has(intensities[1]) ? field.required(intensities[1]).non_negative() : 1.0;
-    const double specular = field.has(intensities[2]) ? field.required(intensities[2]).non_negative() : 1.0;
+    auto intensity = [&](const char* name, double fallback) {
+      return field.has(name) ? field.required(name).number_in(0, false, JsonField::kMaxColour, false)
+                             : fallback;
+    };
+    const double ambient = intensity(intensities[0], 0.0);
+    const double diffuse = intensity(intensities[1], 1.0);
+    const double specular = intensity(intensities[2], 1.0);
     light.ambient = color * ambient;
     light.diffuse = color * diffuse;
     light.specular = color * specular;

@@ -66,8 +66,8 @@ Material read_material(const JsonField& field, const std::string& name) {
   m.specular_model = choice_or(field, "specular_model",
                                {"none", "phong", "blinn", "cook_torrance"}, m.specular_model);
   if (const auto ct = field.find("cook_torrance")) m.cook_torrance = read_cook_torrance(*ct);
-  if (const auto w = field.find("reflect")) m.reflect = w->non_negative();
-  if (const auto w = field.find("refract")) m.refract = w->non_negative();
+  if (const auto w = field.find("reflect")) m.reflect = w->number_in(0, false, JsonField::kMaxColour, false);
+  if (const auto w = field.find("refract")) m.refract = w->number_in(0, false, JsonField::kMaxColour, false);
   if (const auto ior = field.find("ior")) m.ior = read_ior(*ior);
   if (const auto t = field.find("texture")) m.texture = read_texture(*t);
   return m;

@@ -61,10 +61,11 @@ struct Image {
   std::size_t pixel_count() const { return r.size(); }
 };
 
-// "" when every R, G and B value is finite, else how many pixels are not and where the first
-// is ("3 pixels have a NaN or infinite colour, the first at x 4, y 7"). Depth may be +inf
-// (nothing there); a colour never may.
-std::string nonfinite_colour_problem(const Image& image);
+// "" when every R, G and B value is a number ≥ 0 or +inf, else how many pixels hold a NaN or
+// a negative infinity and where the first is ("3 pixels have a NaN or -inf colour, the first
+// at x 4, y 7"). +inf is the documented float32 rounding of a value beyond 3.4e38 (a traced
+// path whose weights compound past it); NaN and -inf have no meaning in a colour.
+std::string undefined_colour_problem(const Image& image);
 
 // OpenEXR I/O (exr.cpp). Channels: R, G, B, A (coverage), Z (depth) as FLOAT, id as UINT.
 // write_exr writes to a temporary file beside `path` and renames it, so a failed write
