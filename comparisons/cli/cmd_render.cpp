@@ -25,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace shadeproof::cli {
@@ -299,6 +300,11 @@ int run_render(const RenderArgs& args, CLI::App& command) {
 #endif
   }
   if (exit_code != model::kExitOk) return exit_code;  // nothing written
+  // The net under every backend: the loader refuses numbers outside the documented ranges,
+  // so a NaN or -inf colour left is the backend's defect (exit 70, nothing written).
+  if (const std::string problem = model::undefined_colour_problem(image); !problem.empty())
+    throw std::logic_error(args.backend + " rendered " + scene.name + ": " + problem +
+                           " (a defect of the backend; nothing written)");
 
   image.metadata["shadeproof:scene"] = args.scene_path;
   image.metadata["shadeproof:scene_name"] = scene.name;
@@ -312,7 +318,9 @@ Runner setup(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "render",
       "Render one scene with one backend into a float32 OpenEXR (R, G, B linear and "
-      "unclamped; A coverage; Z depth; id primitive id + 1).");
+      "unclamped; A coverage; Z depth; id primitive id + 1). Limits: 16384 pixels a side, "
+      "--max-pixels in all, 16777216 triangles per scene (docs/robustness.md). A NaN colour "
+      "in the result is a defect of the backend: exit 70, nothing written.");
   command->add_option("scene", args->scene_path, "Scene file (JSON, docs/scene-format.md)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -328,7 +336,7 @@ Runner setup(CLI::App& app) {
       ->add_option("--precision", args->precision,
                    "reference: significand bits (24 float, 53 double, 64 long double, "
                    "113 float128, any other number ≥ 16: MPFR)")
-      ->check(CLI::Range(16, 100000))
+      ->check(whole_in(16, 100000))
       ->capture_default_str();
   command
       ->add_option("--visibility", args->visibility,
@@ -346,7 +354,7 @@ Runner setup(CLI::App& app) {
                     "reference: re-evaluate a pixel sample at twice the precision; fail "
                     "(exit 1, nothing written) if any float32 value would differ");
   command->add_option("--certify-samples", args->certify_samples, "Pixels --certify checks")
-      ->check(CLI::Range(1, 1 << 30))
+      ->check(whole_in(1, 1 << 30))
       ->capture_default_str();
   command
       ->add_option("--mode", args->mode,
@@ -375,16 +383,17 @@ Runner setup(CLI::App& app) {
                    "mesa: your own GLSL vertex shader (with --fragment-shader)")
       ->check(CLI::ExistingFile);
   command->add_option("--timeout", args->timeout, "povray, mesa: seconds before it is killed")
-      ->check(kSeconds)
+      ->check(seconds())
       ->capture_default_str();
   command->add_option("--threads", args->threads,
                       "Worker threads, 0 = all cores (mesa: llvmpipe's LP_NUM_THREADS)")
-      ->check(CLI::Range(0, 1024))
+      ->check(whole_in(0, 1024))
       ->capture_default_str();
   command
       ->add_option("--max-pixels", args->max_pixels,
-                   "Refuse scenes with more pixels than this (width × height)")
-      ->check(kCount)
+                   "Refuse scenes with more pixels than this (width × height; a side is at "
+                   "most 16384)")
+      ->check(whole_in(1, static_cast<double>(model::kMaxPixelsLimit)))
       ->capture_default_str();
   command
       ->add_option("--confine", args->confine,

@@ -174,18 +174,22 @@ class MemoryIStream : public Imf::IStream {
 };
 
 // Both entry points: `path` names the file in messages, `stream` holds its bytes.
-Image read_exr_stream(Imf::IStream& stream, const std::string& path) {
+Image read_exr_stream(Imf::IStream& stream, const std::string& path,
+                      std::uint64_t max_pixels) {
   try {
     Imf::InputFile file(stream);
     const Imf::Header& header = file.header();
     const Imath::Box2i window = header.dataWindow();
     const long long w = static_cast<long long>(window.max.x) - window.min.x + 1;
     const long long h = static_cast<long long>(window.max.y) - window.min.y + 1;
-    if (w <= 0 || h <= 0 || w > std::numeric_limits<int>::max() / 2 ||
-        h > std::numeric_limits<int>::max() / 2 || w * h > (1LL << 31)) {
+    if (w <= 0 || h <= 0) {
       throw IoError(path + ": unsupported data window size " + std::to_string(w) + "x" +
                     std::to_string(h));
     }
+    if (const std::string problem = image_size_problem(static_cast<std::uint64_t>(w),
+                                                       static_cast<std::uint64_t>(h), max_pixels);
+        !problem.empty())
+      throw IoError(path + ": " + problem);
 
     const Imf::ChannelList& channels = header.channels();
     std::string present;
@@ -253,14 +257,15 @@ Image read_exr_stream(Imf::IStream& stream, const std::string& path) {
 
 }  // namespace
 
-Image read_exr(const std::string& path) {
+Image read_exr(const std::string& path, std::uint64_t max_pixels) {
   FileIStream stream(open_input_file(path), path);  // a regular file only (files.hpp)
-  return read_exr_stream(stream, path);
+  return read_exr_stream(stream, path, max_pixels);
 }
 
-Image read_exr_bytes(const std::string& bytes, const std::string& name) {
+Image read_exr_bytes(const std::string& bytes, const std::string& name,
+                     std::uint64_t max_pixels) {
   MemoryIStream stream(bytes, name);
-  return read_exr_stream(stream, name);
+  return read_exr_stream(stream, name, max_pixels);
 }
 
 }  // namespace shadeproof::model

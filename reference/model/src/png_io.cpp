@@ -66,7 +66,16 @@ struct RawPng {
   std::vector<png_byte> bytes;
 };
 
-bool decode_png(std::FILE* file, RawPng& raw, PngMessage& message) {
+// Whether the declared size is over the limits, the problem then in `message`. A function of
+// its own: the string it holds is gone before decode_png may jump.
+bool size_refused(const RawPng& raw, std::uint64_t max_pixels, PngMessage& message) {
+  const std::string problem = image_size_problem(raw.width, raw.height, max_pixels);
+  if (problem.empty()) return false;
+  std::snprintf(message.text, sizeof message.text, "%s", problem.c_str());
+  return true;
+}
+
+bool decode_png(std::FILE* file, RawPng& raw, PngMessage& message, std::uint64_t max_pixels) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_png_error,
                                            on_png_warning);
   if (png == nullptr) return false;
@@ -90,9 +99,9 @@ bool decode_png(std::FILE* file, RawPng& raw, PngMessage& message) {
   raw.height = png_get_image_height(png, info);
   raw.channels = png_get_channels(png, info);
   raw.bit_depth = png_get_bit_depth(png, info);
-  if (raw.width == 0 || raw.height == 0 || raw.width > (1u << 16) || raw.height > (1u << 16)) {
-    png_error(png, "image size outside 1..65536");
-  }
+  // Checked before the rows are allocated: a 69-byte file may declare 65536 × 65536.
+  if (raw.width == 0 || raw.height == 0) png_error(png, "image of zero size");
+  if (size_refused(raw, max_pixels, message)) png_longjmp(png, 1);
   const std::size_t row_bytes = png_get_rowbytes(png, info);
   raw.bytes.resize(row_bytes * raw.height);
   raw.rows.resize(raw.height);
@@ -126,13 +135,14 @@ bool encode_png(std::FILE* file, int width, int height, const std::vector<png_by
 }
 
 // Both entry points: reads and closes `file`; `path` names it in messages.
-Image read_png_stream(std::FILE* file, const std::string& path, PngEncoding encoding) {
+Image read_png_stream(std::FILE* file, const std::string& path, PngEncoding encoding,
+                      std::uint64_t max_pixels) {
   png_byte signature[8] = {};
   const bool is_png = std::fread(signature, 1, 8, file) == 8 && png_sig_cmp(signature, 0, 8) == 0;
   std::rewind(file);
   RawPng raw;
   PngMessage message;
-  const bool ok = is_png && decode_png(file, raw, message);
+  const bool ok = is_png && decode_png(file, raw, message, max_pixels);
   std::fclose(file);
   if (!is_png) throw IoError(path + ": not a PNG file");
   if (!ok) throw IoError(path + ": cannot read PNG file: " + message.text);
@@ -167,16 +177,17 @@ Image read_png_stream(std::FILE* file, const std::string& path, PngEncoding enco
 
 }  // namespace
 
-Image read_png(const std::string& path, PngEncoding encoding) {
-  return read_png_stream(open_input_file(path), path, encoding);  // a regular file only
+Image read_png(const std::string& path, PngEncoding encoding, std::uint64_t max_pixels) {
+  return read_png_stream(open_input_file(path), path, encoding, max_pixels);  // regular only
 }
 
-Image read_png_bytes(const std::string& bytes, const std::string& name, PngEncoding encoding) {
+Image read_png_bytes(const std::string& bytes, const std::string& name, PngEncoding encoding,
+                     std::uint64_t max_pixels) {
   if (bytes.empty()) throw IoError(name + ": not a PNG file");  // fmemopen refuses size 0
   // Read only: fmemopen's "r" mode never writes through the pointer.
   std::FILE* file = fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "r");
   if (file == nullptr) throw IoError(name + ": cannot read PNG data: " + std::strerror(errno));
-  return read_png_stream(file, name, encoding);
+  return read_png_stream(file, name, encoding, max_pixels);
 }
 
 void write_rgb8_png(const std::string& path, int width, int height,
