@@ -32,6 +32,7 @@ set(shadeproof_mesa_sources
   src/classify.cpp
   src/geometry.cpp
   src/gl_frame.cpp
+  src/gl_uniforms.cpp
   src/program.cpp
   ${shadeproof_mesa_embedded})
 # The clean library, and with SHADEPROOF_FAULT_INJECTION its fault-injection copy for
