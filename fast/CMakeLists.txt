@@ -31,10 +31,15 @@ if(SHADEPROOF_FAULT_INJECTION)
 endif()
 
 if(SHADEPROOF_BUILD_BENCHMARKS)
-  add_executable(fast_bench bench/fast_bench.cc bench/scenes.cpp)
-  target_include_directories(fast_bench PRIVATE src bench)
-  target_link_libraries(fast_bench PRIVATE shadeproof::fast hwy::hwy hwy::hwy_contrib TBB::tbb
-    benchmark::benchmark shadeproof::warnings shadeproof::opt_fast)
+  # The benchmark scenes, also drawn by llvmpipe in comparisons/mesa/bench.
+  add_library(shadeproof_bench_scenes STATIC bench/scenes.cpp)
+  target_include_directories(shadeproof_bench_scenes PUBLIC bench)
+  target_link_libraries(shadeproof_bench_scenes
+    PUBLIC shadeproof::model PRIVATE shadeproof::warnings shadeproof::opt_fast)
+  add_executable(fast_bench bench/fast_bench.cc)
+  target_include_directories(fast_bench PRIVATE src)
+  target_link_libraries(fast_bench PRIVATE shadeproof::fast shadeproof_bench_scenes hwy::hwy
+    hwy::hwy_contrib TBB::tbb benchmark::benchmark shadeproof::warnings shadeproof::opt_fast)
   target_compile_definitions(fast_bench PRIVATE
     SHADEPROOF_SCENE_DIR="${PROJECT_SOURCE_DIR}/comparisons/scenes")
 endif()

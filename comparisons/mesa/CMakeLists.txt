@@ -54,3 +54,8 @@ add_library(shadeproof::mesa ALIAS shadeproof_mesa)
 if(TARGET shadeproof_mesa_faulty)
   target_compile_definitions(shadeproof_mesa_faulty PRIVATE SHADEPROOF_FAULT_INJECTION=1)
 endif()
+
+# llvmpipe against the fast path on the fast path's benchmark scenes (bench/mesa_bench.cc).
+if(SHADEPROOF_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
