@@ -69,17 +69,14 @@ detail::FrameSession* session_or_skip(benchmark::State& state, const model::Scen
   }
 }
 
-// What a frame of the scene counts as items: its shaded pixels (the spheres), or its
-// triangles when they outnumber the pixels (the grid).
-struct Items {
-  double count;
-  const char* name;
-};
+// What a frame counts as items: the spheres' shaded pixels, the grid's triangles.
+enum class Items { pixels, triangles };
+const char* to_string(Items items) { return items == Items::pixels ? "pixels" : "triangles"; }
 
-Items items_of(const fast::Log& log) {
-  const auto triangles = static_cast<double>(log.triangles);
-  const auto pixels = static_cast<double>(log.covered_pixels);
-  return triangles > pixels ? Items{triangles, "triangles"} : Items{pixels, "pixels"};
+void set_items(benchmark::State& state, Items items, const fast::Log& log) {
+  const std::size_t per_frame = items == Items::pixels ? log.covered_pixels : log.triangles;
+  state.SetItemsProcessed(static_cast<std::int64_t>(per_frame) * state.iterations());
+  state.SetLabel(to_string(items));
 }
 
 // The fast path's renderer for one mode, warmed up (every buffer touched once).
@@ -107,7 +104,7 @@ struct FastFrame {
 // (wall clock); the counters give each renderer's mean frame and llvmpipe's time over the fast
 // path's, with llvmpipe's colour read back (glReadPixels, RGBA float: the fast path writes its
 // image too) and without (clear, draw, glFinish). Items: one frame's, per iteration of three.
-void BM_VsLlvmpipe(benchmark::State& state, const model::Scene& scene) {
+void BM_VsLlvmpipe(benchmark::State& state, const model::Scene& scene, Items items) {
   detail::FrameSession* session = session_or_skip(state, scene);
   if (session == nullptr) return;
   FastFrame fast_mode(scene, fast::Mode::fast), accurate_mode(scene, fast::Mode::accurate);
@@ -144,13 +141,12 @@ void BM_VsLlvmpipe(benchmark::State& state, const model::Scene& scene) {
   state.counters["llvmpipe_over_accurate"] = llvmpipe / accurate;
   state.counters["draw_over_fast"] = drawn / fast;
   state.counters["draw_over_accurate"] = drawn / accurate;
-  const Items items = items_of(fast_mode.log);
-  state.SetItemsProcessed(static_cast<std::int64_t>(items.count) * state.iterations());
-  state.SetLabel(items.name);
+  set_items(state, items, fast_mode.log);
 }
 
 // llvmpipe alone: one frame (clear, draw, glFinish), with or without the colour read back.
-void BM_Llvmpipe(benchmark::State& state, const model::Scene& scene, bool read_back) {
+void BM_Llvmpipe(benchmark::State& state, const model::Scene& scene, Items items,
+                 bool read_back) {
   detail::FrameSession* session = session_or_skip(state, scene);
   if (session == nullptr) return;
   std::vector<float> rgba;
@@ -159,28 +155,32 @@ void BM_Llvmpipe(benchmark::State& state, const model::Scene& scene, bool read_b
     if (read_back) session->read_colour(rgba);
     benchmark::DoNotOptimize(rgba.data());
   }
-  // The items as BM_VsLlvmpipe counts them, from one fast frame.
+  // The items as BM_VsLlvmpipe counts them, from one frame of the fast path.
   fast::Log log;
   model::Image image;
   fast::render_into(scene, {}, image, &log);
-  const Items items = items_of(log);
-  state.SetItemsProcessed(static_cast<std::int64_t>(items.count) * state.iterations());
-  state.SetLabel(items.name);
+  set_items(state, items, log);
 }
 
 void register_all() {
   static const model::Scene one = fast::bench::sphere_scene(1),
                             eight = fast::bench::sphere_scene(8),
                             tiny = fast::bench::tiny_triangles_scene();
-  for (const auto& [name, scene] : {std::pair{"sphere_1_light", &one},
-                                     {"sphere_8_lights", &eight}, {"tiny_triangles", &tiny}}) {
-    const std::string n = name;
-    benchmark::RegisterBenchmark(("BM_VsLlvmpipe/" + n).c_str(), BM_VsLlvmpipe, *scene)
+  const struct {
+    const char* name;
+    const model::Scene* scene;
+    Items items;
+  } cases[] = {{"sphere_1_light", &one, Items::pixels},
+               {"sphere_8_lights", &eight, Items::pixels},
+               {"tiny_triangles", &tiny, Items::triangles}};
+  for (const auto& c : cases) {
+    const std::string n = c.name;
+    benchmark::RegisterBenchmark(("BM_VsLlvmpipe/" + n).c_str(), BM_VsLlvmpipe, *c.scene, c.items)
         ->UseManualTime()->Unit(benchmark::kMillisecond);
     for (bool read_back : {false, true})
       benchmark::RegisterBenchmark(
           ("BM_Llvmpipe/" + n + (read_back ? "/draw+read" : "/draw")).c_str(), BM_Llvmpipe,
-          *scene, read_back)
+          *c.scene, c.items, read_back)
           ->UseRealTime()->Unit(benchmark::kMillisecond);
   }
 }
