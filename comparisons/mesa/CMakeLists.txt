@@ -32,6 +32,7 @@ set(shadeproof_mesa_sources
   src/faults.cpp
   src/geometry.cpp
   src/gl_frame.cpp
+  src/gl_uniforms.cpp
   src/program.cpp
   ${shadeproof_mesa_embedded})
 # The clean library, and with SHADEPROOF_FAULT_INJECTION its fault-injection copy for
@@ -52,4 +53,9 @@ endforeach()
 add_library(shadeproof::mesa ALIAS shadeproof_mesa)
 if(TARGET shadeproof_mesa_faulty)
   target_compile_definitions(shadeproof_mesa_faulty PRIVATE SHADEPROOF_FAULT_INJECTION=1)
+endif()
+
+# llvmpipe against the fast path on the fast path's benchmark scenes (bench/mesa_bench.cc).
+if(SHADEPROOF_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()

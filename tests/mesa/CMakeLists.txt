@@ -1,6 +1,7 @@
 # mesa_tests: the Mesa backend's classification, its renders against the reference (coverage,
-# ids, colour), users' shaders (compile errors, hangs, the two examples through the gate).
-# Mesa is started for real; the binary is built only when the backend is.
+# ids, colour), users' shaders (compile errors, hangs, the two examples through the gate), and
+# its internals (comparisons/mesa/src: the frame session). Mesa is started for real; the
+# binary is built only when the backend is.
 if(NOT TARGET shadeproof::mesa)
   return()
 endif()
@@ -17,6 +18,7 @@ target_compile_definitions(mesa_tests PRIVATE
   SHADEPROOF_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/comparisons/examples"
   SHADEPROOF_MESA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHADEPROOF_CLI="$<TARGET_FILE:shadeproof>")
-target_include_directories(mesa_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/comparisons)
+target_include_directories(mesa_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/comparisons
+  ${PROJECT_SOURCE_DIR}/comparisons/mesa/src)
 add_dependencies(mesa_tests shadeproof)
 gtest_discover_tests(mesa_tests DISCOVERY_TIMEOUT 60)
