@@ -2,7 +2,7 @@
 // render_frame's, also when another session draws in between (each draws in its own context).
 // Run in a child process with llvmpipe, as the backend runs it: Mesa's driver state must not
 // live in the test process, whose other tests fork.
-#include "child.hpp"
+#include "shadeproof/model/process.hpp"
 #include "gl_frame.hpp"
 
 #include "shadeproof/mesa/mesa_backend.hpp"
@@ -10,6 +10,10 @@
 #include "shadeproof/model/temp_dir.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 #include <cstdio>
 #include <string>
@@ -71,13 +75,22 @@ int check_sessions() {
 
 TEST(FrameSession, DrawsTheSameFrameEveryTimeInItsOwnContext) {
   model::TempDir dir("shadeproof-mesa-test");
-  const ChildResult result =
-      run_in_child(check_sessions, {{"GALLIUM_DRIVER", "llvmpipe"}, {"LP_NUM_THREADS", "1"}},
-                   dir.path().string(), 120);
+  model::ProcessOptions o;
+  o.stderr_path = (dir.path() / "stderr.txt").string();
+  o.time_limit_seconds = 120;
+  const model::ProcessResult result = model::run_forked(
+      [] {
+        setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+        setenv("LP_NUM_THREADS", "1", 1);
+        return check_sessions();
+      },
+      o);
+  std::ifstream err(o.stderr_path);
+  const std::string said((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
   ASSERT_TRUE(result.started) << result.start_error;
   ASSERT_FALSE(result.timed_out);
-  EXPECT_EQ(result.signal, 0) << result.stderr_text;
-  EXPECT_EQ(result.exit_code, 0) << result.stderr_text;
+  EXPECT_EQ(result.signal, 0) << said;
+  EXPECT_EQ(result.exit_code, 0) << said;
 }
 
 }  // namespace
