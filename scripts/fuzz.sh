@@ -41,7 +41,7 @@ mkdir -p "$seeds/gate" && cp "$root/comparisons/scenes/gate.json" "$seeds/gate/"
 seed_dirs() {
   case "$1" in
     scene_json) echo "$root/comparisons/scenes $root/tests/model/data/good $root/tests/model/data/bad" ;;
-    obj) echo "$root/comparisons/meshes $root/tests/model/data/obj" ;;
+    obj) echo "$root/comparisons/scenes/meshes $root/tests/model/data/obj" ;;
     exr | png | summary | gate) echo "$seeds/$1" ;;
   esac
   if [ -d "$fuzz/regressions/$1" ]; then echo "$fuzz/regressions/$1"; fi

@@ -30,7 +30,7 @@ std::vector<fs::path> corpus_dirs(std::string_view target) {
   if (target == "scene_json")
     dirs.insert(dirs.end(), {root / "comparisons/scenes", root / "tests/model/data/good",
                              root / "tests/model/data/bad"});
-  if (target == "obj") dirs.insert(dirs.end(), {root / "comparisons/meshes", root / "tests/model/data/obj"});
+  if (target == "obj") dirs.insert(dirs.end(), {root / "comparisons/scenes/meshes", root / "tests/model/data/obj"});
   if (target == "gate") dirs.push_back(root / "comparisons/scenes/gate.json");
   return dirs;
 }
@@ -103,7 +103,8 @@ TEST(BytesEntryPoints, ReadWhatThePathVersionsRead) {
     EXPECT_EQ(got.width, want.width) << path;
     EXPECT_EQ(image_bytes(got), image_bytes(want)) << path;
   }
-  const fs::path meshes = fs::path(SHADEPROOF_FUZZ_PROJECT_DIR) / "comparisons/meshes";
+  const fs::path meshes = fs::path(SHADEPROOF_FUZZ_PROJECT_DIR) / "comparisons/scenes/meshes";
+  EXPECT_FALSE(inputs(meshes).empty()) << meshes << ": the standard meshes are compared";
   for (const fs::path& path : inputs(meshes)) {
     if (path.extension() != ".obj") continue;
     const auto want = model::detail::load_obj(path.string());
