@@ -90,9 +90,9 @@ TEST(JsonInputs, GateWithDuplicateThresholdIsRefused) {
   }
 }
 
-TEST(JsonInputs, ReadJsonFileNamesTheFileAndItsRole) {
+TEST(JsonInputs, AGateFileThatCannotBeReadIsNamedWithItsRole) {
   try {
-    model::read_json_file("/nonexistent/gate.json", "gate file");
+    harness::load_gate("/nonexistent/gate.json", {});
     FAIL();
   } catch (const model::InputError& e) {
     EXPECT_EQ(e.file(), "/nonexistent/gate.json");
