@@ -46,6 +46,16 @@ std::string with_line_ending(const std::string& text, const std::string& ending)
 
 // CR-only files (classic Mac) crashed the loader: tinyobjloader ends lines at '\r', the
 // line scan did not. Every ending gives the same mesh, and line numbers count the same.
+// Indices beyond what a long holds saturate in strtol (LONG_MIN, LONG_MAX): they are out of
+// range like any other, never negated (found by the OBJ fuzzer under UBSan).
+TEST(ObjInput, IndicesBeyondALongAreOutOfRange) {
+  const std::string huge(60, '9');
+  expect_obj_line_refused("huge_negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -" + huge + "\n",
+                          "line 4", "out of range");
+  expect_obj_line_refused("huge_positive.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 " + huge + "\n",
+                          "line 4", "out of range");
+}
+
 TEST(ObjInput, EveryLineEndingGivesTheSameMesh) {
   const Scene lf = parse(scene_with_obj(write_obj("lf.obj", kSquare), "file"));
   for (const char* ending : {"\r", "\r\n"}) {

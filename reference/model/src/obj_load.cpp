@@ -90,8 +90,10 @@ void check_index(const std::string& path, std::size_t line, const std::string& t
   const long index = std::strtol(token.c_str(), &end, 10);
   if (end == token.c_str() || *end != '\0')
     fail_line(path, line, std::string("malformed ") + what + " index '" + token + "'");
-  const bool ok = index > 0 ? static_cast<std::size_t>(index) <= total
-                            : index < 0 && static_cast<std::size_t>(-index) <= so_far;
+  // |index| in unsigned arithmetic: strtol saturates at LONG_MIN, whose negation overflows.
+  const unsigned long magnitude = index < 0 ? 0ul - static_cast<unsigned long>(index)
+                                            : static_cast<unsigned long>(index);
+  const bool ok = index > 0 ? magnitude <= total : index < 0 && magnitude <= so_far;
   if (!ok) {
     const std::string range = index < 0 ? std::to_string(so_far) + " defined before this line"
                                         : std::to_string(total) + " in the file";
