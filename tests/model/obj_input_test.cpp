@@ -44,8 +44,6 @@ std::string with_line_ending(const std::string& text, const std::string& ending)
   return out;
 }
 
-// CR-only files (classic Mac) crashed the loader: tinyobjloader ends lines at '\r', the
-// line scan did not. Every ending gives the same mesh, and line numbers count the same.
 // Indices beyond what a long holds saturate in strtol (LONG_MIN, LONG_MAX): they are out of
 // range like any other, never negated (found by the OBJ fuzzer under UBSan).
 TEST(ObjInput, IndicesBeyondALongAreOutOfRange) {
@@ -56,6 +54,28 @@ TEST(ObjInput, IndicesBeyondALongAreOutOfRange) {
                           "line 4", "out of range");
 }
 
+// A NUL inside an index ("3\0//1") made tinyobjloader end the line there while the scan read
+// on, and the normal it did not see was indexed at -1 (found by the OBJ fuzzer). Control
+// characters (NUL, vertical tab, form feed, ESC, DEL) are refused at their line and column:
+// tinyobjloader takes only space and tab as whitespace.
+TEST(ObjInput, ControlCharactersAreRefusedAtTheirLineAndColumn) {
+  const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n";
+  expect_obj_line_refused("nul_in_index.obj", head + std::string("f 1//1 2//1 3\0//1\n", 20),
+                          "line 5", "control character 0x00 at column 14");
+  expect_obj_line_refused("vertical_tab.obj", head + "f\v1//1 2//1 3//1\n", "line 5",
+                          "control character 0x0b at column 2");
+  expect_obj_line_refused("form_feed.obj", "v 0 0 0\fv 1 0 0\nv 0 1 0\nf 1 2 3\n", "line 1",
+                          "control character 0x0c");
+  expect_obj_line_refused("delete.obj", head + "# \x7f\nf 1 2 3\n", "line 5",
+                          "control character 0x7f");
+  // Tabs are whitespace to both readers.
+  const Scene tabs = parse(scene_with_obj(
+      write_obj("tabs.obj", "v\t0 0 0\nv 1\t0 0\nv 0 1 0\nvn 0 0 1\nf\t1//1\t2//1 3//1\n")));
+  EXPECT_EQ(tabs.objects[0].mesh.triangles.size(), 1u);
+}
+
+// CR-only files (classic Mac) crashed the loader: tinyobjloader ends lines at '\r', the
+// line scan did not. Every ending gives the same mesh, and line numbers count the same.
 TEST(ObjInput, EveryLineEndingGivesTheSameMesh) {
   const Scene lf = parse(scene_with_obj(write_obj("lf.obj", kSquare), "file"));
   for (const char* ending : {"\r", "\r\n"}) {

@@ -39,6 +39,11 @@ struct ObjScan {
   // Corners of every face, in file order: tinyobjloader counts them in an unsigned char
   // (a face of 256 vertices would be 0 there).
   std::vector<std::uint32_t> face_sizes;
+  // Every face's corners as the scan reads them (0-based position and normal indices, the
+  // normal -1 when absent), and the line of each face: tinyobjloader's reading is checked
+  // against them corner by corner.
+  std::vector<std::array<int, 2>> corners;
+  std::vector<std::size_t> face_lines;
   std::uint64_t triangles = 0;  // after triangulation, zero-area ones included
   std::size_t first_line_without_normals = 0;
 };
@@ -82,10 +87,26 @@ bool parse_finite(const std::string& token, double& value) {  // strtod: correct
   return end != token.c_str() && *end == '\0' && std::isfinite(value);
 }
 
+// A byte below 0x20 other than tab, or 0x7f: tinyobjloader ends a line at NUL and takes only
+// space and tab as whitespace, so a NUL, vertical tab or form feed would make it read a line
+// other than the scan does. Returns the first such byte's position on the line, or npos.
+std::size_t control_byte(const std::string& line) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const auto c = static_cast<unsigned char>(line[i]);
+    if ((c < 0x20 && c != '\t') || c == 0x7f) return i;
+  }
+  return std::string::npos;
+}
+
+std::string hex_byte(unsigned char c) {
+  static const char* digits = "0123456789abcdef";
+  return std::string("0x") + digits[c >> 4] + digits[c & 15];
+}
+
 // Checks one index of kind `what` against `so_far` elements read before this line and
-// `total` in the whole file.
-void check_index(const std::string& path, std::size_t line, const std::string& token,
-                 const char* what, std::size_t so_far, std::size_t total) {
+// `total` in the whole file; returns it 0-based and absolute.
+int check_index(const std::string& path, std::size_t line, const std::string& token,
+                const char* what, std::size_t so_far, std::size_t total) {
   char* end = nullptr;
   const long index = std::strtol(token.c_str(), &end, 10);
   if (end == token.c_str() || *end != '\0')
@@ -100,6 +121,8 @@ void check_index(const std::string& path, std::size_t line, const std::string& t
     fail_line(path, line, std::string(what) + " index " + token + " is out of range (" + range +
                               ")");
   }
+  // In range means |index| ≤ the element count, itself bounded by kMaxElements < 2^31.
+  return index > 0 ? static_cast<int>(index - 1) : static_cast<int>(so_far - magnitude);
 }
 
 // A normal is normalised by every backend, some in float32: zero has no direction, and one
@@ -134,6 +157,11 @@ ObjScan scan_obj(const std::string& text, const std::string& path,
   std::size_t number = 0;
   for (std::string line; std::getline(in, line);) {
     ++number;
+    if (const std::size_t at = control_byte(line); at != std::string::npos)
+      fail_line(path, number, "the control character " +
+                                  hex_byte(static_cast<unsigned char>(line[at])) + " at column " +
+                                  std::to_string(at + 1) +
+                                  " (an OBJ line holds text, spaces and tabs only)");
     const auto tokens = split_whitespace(line);
     if (tokens.empty() || tokens[0].starts_with("#")) continue;
     const std::string& kind = tokens[0];
@@ -162,7 +190,10 @@ ObjScan scan_obj(const std::string& text, const std::string& path,
         const std::string& t = tokens[i];
         const auto slash1 = t.find('/');
         const auto slash2 = slash1 == std::string::npos ? slash1 : t.find('/', slash1 + 1);
-        check_index(path, number, t.substr(0, slash1), "vertex", seen.positions, total.positions);
+        std::array<int, 2> corner = {
+            check_index(path, number, t.substr(0, slash1), "vertex", seen.positions,
+                        total.positions),
+            -1};
         if (slash1 != std::string::npos) {
           const std::string vt = t.substr(slash1 + 1, slash2 == std::string::npos
                                                           ? std::string::npos
@@ -171,11 +202,14 @@ ObjScan scan_obj(const std::string& text, const std::string& path,
             check_index(path, number, vt, "texture coordinate", seen.texcoords, total.texcoords);
         }
         if (slash2 != std::string::npos)
-          check_index(path, number, t.substr(slash2 + 1), "normal", seen.normals, total.normals);
+          corner[1] =
+              check_index(path, number, t.substr(slash2 + 1), "normal", seen.normals, total.normals);
         else
           all_normals = false;
+        seen.corners.push_back(corner);
       }
       seen.face_sizes.push_back(static_cast<std::uint32_t>(tokens.size() - 1));
+      seen.face_lines.push_back(number);
       if (!all_normals && seen.first_line_without_normals == 0)
         seen.first_line_without_normals = number;
     }
@@ -229,7 +263,7 @@ ObjMesh parse_obj(const std::string& raw_text, const std::string& path,
   result.first_line_without_normals = scan.first_line_without_normals;
   const bool with_normals = !scan.face_sizes.empty() && scan.first_line_without_normals == 0;
   auto position = [&](const tinyobj::index_t& i) {
-    return scan.position_values.at(static_cast<std::size_t>(i.vertex_index));
+    return scan.position_values[static_cast<std::size_t>(i.vertex_index)];
   };
   // One output vertex per distinct (position, normal) index pair.
   std::map<std::pair<int, int>, std::uint32_t> vertex_of;
@@ -241,7 +275,7 @@ ObjMesh parse_obj(const std::string& raw_text, const std::string& path,
       result.mesh.positions.push_back(position(index));
       if (with_normals)
         result.mesh.file_normals.push_back(
-            scan.normal_values.at(static_cast<std::size_t>(index.normal_index)));
+            scan.normal_values[static_cast<std::size_t>(index.normal_index)]);
     }
     return it->second;
   };
@@ -252,11 +286,24 @@ ObjMesh parse_obj(const std::string& raw_text, const std::string& path,
   for (const tinyobj::shape_t& shape : shapes)
     corners_in_order.insert(corners_in_order.end(), shape.mesh.indices.begin(),
                             shape.mesh.indices.end());
+  // tinyobjloader must read every corner as the scan did (the indices used below were
+  // checked there): a face it reads otherwise is refused at its line, never indexed.
+  if (corners_in_order.size() != scan.corners.size())
+    throw InputError(path, "",
+                     "tinyobjloader read " + std::to_string(corners_in_order.size()) +
+                         " face corners where the file holds " +
+                         std::to_string(scan.corners.size()));
   std::size_t offset = 0;
-  for (const std::uint32_t count : scan.face_sizes) {
-    if (offset + count > corners_in_order.size())
-      throw InputError(path, "", "tinyobjloader read fewer face corners than the file holds");
+  for (std::size_t f = 0; f < scan.face_sizes.size(); ++f) {
+    const std::uint32_t count = scan.face_sizes[f];
     const tinyobj::index_t* face = &corners_in_order[offset];
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const std::array<int, 2>& expected = scan.corners[offset + k];
+      if (face[k].vertex_index != expected[0] || face[k].normal_index != expected[1])
+        fail_line(path, scan.face_lines[f],
+                  "tinyobjloader reads corner " + std::to_string(k + 1) +
+                      " of this face differently (its vertex or normal index)");
+    }
     offset += count;
     const auto corner_position = [&](std::size_t k) { return position(face[k]); };
     for (const auto& [i, j, k] : triangulate(static_cast<std::size_t>(count), corner_position)) {
