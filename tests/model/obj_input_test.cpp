@@ -60,7 +60,8 @@ TEST(ObjInput, IndicesBeyondALongAreOutOfRange) {
 // tinyobjloader takes only space and tab as whitespace.
 TEST(ObjInput, ControlCharactersAreRefusedAtTheirLineAndColumn) {
   const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n";
-  expect_obj_line_refused("nul_in_index.obj", head + std::string("f 1//1 2//1 3\0//1\n", 20),
+  static constexpr char kNulFace[] = "f 1//1 2//1 3\0//1\n";  // the NUL at column 14
+  expect_obj_line_refused("nul_in_index.obj", head + std::string(kNulFace, sizeof kNulFace - 1),
                           "line 5", "control character 0x00 at column 14");
   expect_obj_line_refused("vertical_tab.obj", head + "f\v1//1 2//1 3//1\n", "line 5",
                           "control character 0x0b at column 2");
