@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <string>
 
 namespace shadeproof::reference {
 namespace {
@@ -124,6 +126,73 @@ TEST(Raycast, RasterAndRaycastAgreeOnAPhongSphere) {
       EXPECT_NEAR(raster.depth[i], ray.depth[i], 1e-3f) << x << "," << y;
     }
   EXPECT_GT(compared, 300);
+}
+
+// Gouraud under raycast visibility (docs/conventions.md, "Raycast visibility"): the three corner
+// normals turn together, with the face — all negated when the ray sees the face's back — never
+// each toward the ray, so the corner colours are fixed per triangle and side, as an
+// interpolation of three colours needs. The triangle lies in z = 0, the light shines along
+// −z (L = (0, 0, 1)); corners 0 and 1 have N = (0, 0, 1), corner 2 N = (0, 1, −1)/√2, which
+// points away from every ray (N·d > 0): unlit (N·L < 0), where a per-ray rule would turn it
+// and light it with N·L = 1/√2. Seen from behind (winding reversed, every normal given
+// negated), the face rule negates all three back: the same colours, where never turning
+// would leave corners 0 and 1 unlit.
+TEST(Raycast, GouraudCornerNormalsTurnWithTheFaceNotEachTowardTheRay) {
+  const double r = 1.0 / std::sqrt(2.0);
+  for (const bool back : {false, true}) {
+    model::Scene s = base_scene(32);
+    model::Object o = testing::triangle_object({-2, -2, 0}, {2, -2, 0}, {0, 2, 0});
+    o.shading = model::Shading::gouraud;
+    o.normals = model::NormalSource::file;
+    o.mesh.file_normals = {{0, 0, 1}, {0, 0, 1}, {0, r, -r}};
+    if (back) {
+      o.mesh.triangles = {{0u, 2u, 1u}};  // clockwise from the eye: its back is seen
+      for (auto& n : o.mesh.file_normals) n = -n;
+    }
+    s.objects.push_back(o);
+    const model::Image img = render(s, options(113, VisibilityRequest::raycast));
+    // Corner lighting N·L per original vertex 0, 1, 2 (Kd⊗Id·max(N·L, 0), Id = 1).
+    const std::array<double, 3> lit = {1.0, 1.0, 0.0};
+    int checked = 0;
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) {
+        const std::size_t i = img.index(x, y);
+        if (img.id[i] == 0) continue;
+        // The pixel centre's ray meets z = 0 at X = (x + ½ − 16)/4, Y = (16 − y − ½)/4;
+        // barycentrics of (X, Y) over the vertices (−2, −2), (2, −2), (0, 2).
+        const double X = (x + 0.5 - 16) / 4, Y = (16 - y - 0.5) / 4;
+        const double c2 = (Y + 2) / 4, c1 = (X + 2 - 2 * c2) / 4, c0 = 1 - c1 - c2;
+        const double weight = c0 * lit[0] + c1 * lit[1] + c2 * lit[2];
+        EXPECT_NEAR(img.r[i], 0.5 * weight, 1e-6) << (back ? "back " : "front ") << x << "," << y;
+        EXPECT_NEAR(img.b[i], 0.75 * weight, 1e-6) << (back ? "back " : "front ") << x << "," << y;
+        ++checked;
+      }
+    EXPECT_GT(checked, 100);
+  }
+}
+
+// An object's interpolation "screen" has no meaning in raycast visibility (a hit takes its
+// exact 3D barycentrics): the render log says so, and the raster render does not.
+TEST(Raycast, ScreenInterpolationIsSaidToBeUnused) {
+  model::Scene s = base_scene(16);
+  model::Object o = testing::triangle_object({-2, -2, 0}, {2, -2, 0}, {0, 2, 0});
+  o.name = "screen triangle";
+  o.shading = model::Shading::gouraud;
+  o.normals = model::NormalSource::vertex;
+  o.interpolation = model::Interpolation::screen;
+  s.objects.push_back(o);
+  auto noted = [](const RenderLog& log) {
+    for (const std::string& note : log.notes)
+      if (note.find("interpolation \"screen\" is not used in raycast visibility (object "
+                    "'screen triangle')") != std::string::npos)
+        return true;
+    return false;
+  };
+  RenderLog ray, raster;
+  render(s, options(53, VisibilityRequest::raycast), &ray);
+  render(s, options(53, VisibilityRequest::raster), &raster);
+  EXPECT_TRUE(noted(ray));
+  EXPECT_FALSE(noted(raster));
 }
 
 }  // namespace

@@ -58,6 +58,24 @@ void note_left_out_terms(const model::Scene& scene, std::vector<std::string>& no
   if (scene.lights.empty()) notes.push_back("no lights: direct terms are E + Ka⊗Ia only");
 }
 
+// Raycast visibility shades a hit at its exact 3D barycentrics (docs/conventions.md, "Raycast
+// visibility"): an object's `interpolation: "screen"` has no meaning there, and is said so.
+void note_raycast_rules(const model::Scene& scene, std::vector<std::string>& notes) {
+  std::size_t screen = 0;
+  std::string first;
+  for (const auto& o : scene.objects) {
+    if (o.kind != model::ObjectKind::mesh || o.interpolation != model::Interpolation::screen)
+      continue;
+    if (screen++ == 0) first = o.name;
+  }
+  if (screen == 0) return;
+  notes.push_back("interpolation \"screen\" is not used in raycast visibility (object '" +
+                  first + "'" +
+                  (screen > 1 ? " and " + std::to_string(screen - 1) + " more" : std::string()) +
+                  "): a ray's hit takes its exact 3D barycentrics, which is perspective-correct "
+                  "interpolation");
+}
+
 }  // namespace
 
 model::Image render(const model::Scene& scene, const RenderOptions& options, RenderLog* log) {
@@ -115,6 +133,7 @@ model::Image render(const model::Scene& scene, const RenderOptions& options, Ren
                         " pixels shade a checker point within 1e-7 (relative) of a cell "
                         "boundary: another renderer may pick the other cell there");
   note_left_out_terms(used, out.notes);
+  if (job.visibility == model::Visibility::raycast) note_raycast_rules(used, out.notes);
   if (options.inputs_float32) out.notes.push_back("inputs rounded to float32 first");
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (log) *log = std::move(out);
