@@ -20,12 +20,9 @@ read -r -a targets <<<"${SHADEPROOF_FUZZ_TARGETS:-scene_json obj exr png gate su
 jobs="${SHADEPROOF_FUZZ_JOBS:-2}"
 fuzz="$root/tests/fuzz"
 
-cmake --preset fuzz -S "$root" -B "$build" >/dev/null
-if ! grep -q '^SHADEPROOF_HAVE_LIBFUZZER:INTERNAL=1' "$build/CMakeCache.txt"; then
-  echo "fuzz: clang++ cannot link -fsanitize=fuzzer (scripts/install-deps.sh installs clang" \
-       "and libclang-rt-14-dev)" >&2
-  exit 2
-fi
+# shellcheck source=scripts/fuzz_build.sh
+source "$root/scripts/fuzz_build.sh"
+configure_fuzz_build "$build" "$root" fuzz
 cmake --build "$build" -j2 --target fuzzers
 
 # The seeds, then the corpora replayed as a test: a known defect fails here, named, before
