@@ -25,6 +25,7 @@ struct CompareArgs {
   std::string a, b;
   compare::Thresholds thresholds;
   std::uint64_t fail_ulp = 0, warn_ulp = 0;
+  double fail_steps = 0, warn_steps = 0;
   std::string json, diff, heatmap, mask;
   std::string png_encoding = "linear";
   std::uint64_t max_pixels = model::kDefaultMaxPixels;
@@ -39,6 +40,8 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   compare::Thresholds thresholds = args.thresholds;
   if (command.count("--fail-ulp") > 0) thresholds.fail_ulp = args.fail_ulp;
   if (command.count("--warn-ulp") > 0) thresholds.warn_ulp = args.warn_ulp;
+  if (command.count("--fail-steps") > 0) thresholds.fail_steps = args.fail_steps;
+  if (command.count("--warn-steps") > 0) thresholds.warn_steps = args.warn_steps;
   const model::PngEncoding encoding =
       args.png_encoding == "srgb" ? model::PngEncoding::kSrgb : model::PngEncoding::kLinear;
 
@@ -56,6 +59,10 @@ int run_compare(const CompareArgs& args, const CLI::App& command) {
   const model::Image a = compare::read_image(args.a, encoding, args.max_pixels);
   const model::Image b = compare::read_image(args.b, encoding, args.max_pixels);
   compare::require_same_size(a, args.a, b, args.b);
+  if ((thresholds.fail_steps || thresholds.warn_steps) && !b.has_step())
+    throw model::InputError(args.b, "",
+                            "has no step channels (step.R, step.G, step.B), which --fail-steps "
+                            "and --warn-steps are measured in");
   const compare::Comparison comparison = compare::compare_images(a, b, thresholds);
 
   nlohmann::json json = compare::to_json(comparison, args.a, args.b);
@@ -105,6 +112,10 @@ Runner setup(CLI::App& app) {
   command->add_option("--fail-ulp", args->fail_ulp,
                       "Also require more than this many ULPs for a value to fail (default: none)")
       ->check(number_in(model::kUlpRange));
+  command->add_option("--fail-steps", args->fail_steps,
+                      "Also require more than this many of B's own output steps (its step.R, "
+                      "step.G, step.B channels) for a value to fail (default: none)")
+      ->check(number_in(model::kColourThreshold));
   command->add_option("--allow-failures,--allowfailures", t.allow_failures,
                       "OK for this number of pixels to fail by any amount")
       ->capture_default_str()->check(number_in(model::kPixelCountRange));
@@ -119,6 +130,10 @@ Runner setup(CLI::App& app) {
   command->add_option("--warn-ulp", args->warn_ulp,
                       "Also require more than this many ULPs for a value to warn (default: none)")
       ->check(number_in(model::kUlpRange));
+  command->add_option("--warn-steps", args->warn_steps,
+                      "Also require more than this many of B's output steps for a value to warn "
+                      "(default: none)")
+      ->check(number_in(model::kColourThreshold));
   command
       ->add_option("--max-pixels", args->max_pixels,
                    "Refuse an image declaring more pixels than this (width × height; a side "

@@ -7,8 +7,10 @@ Reads OUT_DIR/summary.json and writes, log-log, one point per configuration:
   OUT_DIR/error_time.png                 all scenes: total median time of the scenes the
                                          configuration rendered, largest max_abs among them;
   OUT_DIR/scenes/<scene>/error_time.png  each scene: its median time and max_abs.
-The error is the largest absolute channel error against the truth over the pixels both
-cover. The truth has error 0 by definition and an exact match has 0 too: both are drawn on
+The error is the largest absolute channel error against the truth of the same visibility
+over the pixels both cover: the truth, or the render's "error-against" (POV-Ray against
+reference-raycast, the truth in raycast visibility; its point is labelled "(vs ...)"). The
+truth and reference-raycast have error 0 by definition and an exact match has 0 too: all are drawn on
 the floor line (ERROR_FLOOR) and labelled. The Pareto front (no other point both faster and
 at most as wrong) is drawn as a line and its points ringed.
 
@@ -41,9 +43,18 @@ def series(scenes):
             if render["status"] != "rendered":
                 continue
             name = render["configuration"]
-            if name != "truth" and not render["error"]:
+            # The truth and reference-raycast (the truth in raycast visibility) are truths
+            # themselves: "error-against" is null. Older summaries have no such key.
+            against = render.get("error-against", None if name == "truth" else "truth")
+            if against is None:
+                error = 0.0
+            elif not render["error"]:
                 continue  # no truth to measure against
-            error = 0.0 if name == "truth" else float(render["error"].get("max_abs", "nan"))
+            else:
+                error = float(render["error"].get("max_abs", "nan"))
+                if against != "truth":
+                    name = f"{name} (vs {against})"
+
             seconds[name] = seconds.get(name, 0.0) + float(render["timing"]["median"])
             errors[name] = max(errors.get(name, 0.0), error)
             count[name] = count.get(name, 0) + 1

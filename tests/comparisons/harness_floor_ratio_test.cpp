@@ -1,6 +1,7 @@
 // Floor-ratio pairs: the gate keys, their validation, and the ratio on hand-built images
 // whose expected values are worked out below in ulps of float32.
 #if __has_include("shadeproof/harness/floor_ratio.hpp")
+#include "harness/gate_test_util.hpp"
 #include "shadeproof/harness/floor_ratio.hpp"
 #include "shadeproof/harness/gate.hpp"
 #include "shadeproof/harness/pair_compare.hpp"
@@ -97,13 +98,12 @@ TEST(HarnessFloorRatio, PairPassesWithinAndFailsBeyondMaxRatio) {
   EXPECT_EQ(compare_floor_ratio_pair(g.truth, g.a, g.floor, t).verdict, Verdict::fail);
 }
 
-std::string with_pair(const std::string& pair) {
-  return R"({"version": 1, "why": "w", "default": {"why": "d", "pairs": [)" + pair + "]}}";
-}
+using testing::gate_with_pair;
+using testing::GateRefusal;
 
 TEST(HarnessFloorRatio, GateKeysAndDefaults) {
   const Gate gate = parse_gate(
-      with_pair(R"({"a": "fast-accurate", "floor": "reference-f32in", "max-ratio": 8,
+      gate_with_pair(R"({"a": "fast-accurate", "floor": "reference-f32in", "max-ratio": 8,
                     "allow-coverage": 0, "why": "x"})"),
       "gate.json", {});
   const Thresholds& t = gate.defaults.pairs.at(0).thresholds;
@@ -114,52 +114,38 @@ TEST(HarnessFloorRatio, GateKeysAndDefaults) {
   EXPECT_EQ(t.max_ratio.value_or(-1), 8.0);
 }
 
-struct Bad {
-  const char* name;
-  const char* pair;
-  const char* pointer;
-  const char* problem;
-};
-
-class HarnessFloorRatioRefuses : public ::testing::TestWithParam<Bad> {};
+class HarnessFloorRatioRefuses : public ::testing::TestWithParam<GateRefusal> {};
 
 TEST_P(HarnessFloorRatioRefuses, NamingFileFieldAndProblem) {
-  try {
-    parse_gate(with_pair(GetParam().pair), "suite/gate.json", {});
-    FAIL() << "accepted: " << GetParam().pair;
-  } catch (const model::InputError& e) {
-    EXPECT_EQ(e.file(), "suite/gate.json");
-    EXPECT_EQ(e.where(), GetParam().pointer);
-    EXPECT_NE(e.problem().find(GetParam().problem), std::string::npos) << e.what();
-  }
+  testing::expect_gate_refused(GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, HarnessFloorRatioRefuses,
     ::testing::Values(
-        Bad{"no_max_ratio", R"({"a": "fast-fast", "floor": "reference-f32in", "why": "x"})",
+        GateRefusal{"no_max_ratio", R"({"a": "fast-fast", "floor": "reference-f32in", "why": "x"})",
             "/default/pairs/0", "'max-ratio'"},
-        Bad{"negative_ulp",
+        GateRefusal{"negative_ulp",
             R"({"a": "fast-fast", "floor": "reference-f32in", "max-ratio": 4, "floor-ulp": -1, "why": "x"})",
             "/default/pairs/0/floor-ulp", "expected a number in"},
-        Bad{"zero_ratio", R"({"a": "fast-fast", "floor": "reference-f32in", "max-ratio": 0, "why": "x"})",
+        GateRefusal{"zero_ratio", R"({"a": "fast-fast", "floor": "reference-f32in", "max-ratio": 0, "why": "x"})",
             "/default/pairs/0/max-ratio", "positive"},
-        Bad{"string_factor",
+        GateRefusal{"string_factor",
             R"({"a": "fast-fast", "floor": "reference-f32in", "max-ratio": 4, "floor-factor": "2", "why": "x"})",
             "/default/pairs/0/floor-factor", "expected a number"},
-        Bad{"both_zero",
+        GateRefusal{"both_zero",
             R"({"a": "fast-fast", "floor": "reference-f32in", "max-ratio": 4, "floor-factor": 0, "floor-ulp": 0, "why": "x"})",
             "/default/pairs/0/floor-ulp", "both 0"},
-        Bad{"colour_threshold",
+        GateRefusal{"colour_threshold",
             R"({"a": "fast-fast", "floor": "reference-f32in", "max-ratio": 4, "fail": 1e-5, "why": "x"})",
             "/default/pairs/0/fail", "max-ratio alone"},
-        Bad{"ratio_without_floor", R"({"a": "fast-fast", "max-ratio": 4, "why": "x"})",
+        GateRefusal{"ratio_without_floor", R"({"a": "fast-fast", "max-ratio": 4, "why": "x"})",
             "/default/pairs/0/max-ratio", "needs 'floor'"},
-        Bad{"unknown_floor", R"({"a": "fast-fast", "floor": "reference-f32", "max-ratio": 4, "why": "x"})",
+        GateRefusal{"unknown_floor", R"({"a": "fast-fast", "floor": "reference-f32", "max-ratio": 4, "why": "x"})",
             "/default/pairs/0/floor", "unknown configuration 'reference-f32'"},
-        Bad{"floor_is_a", R"({"a": "fast-fast", "floor": "fast-fast", "max-ratio": 4, "why": "x"})",
+        GateRefusal{"floor_is_a", R"({"a": "fast-fast", "floor": "fast-fast", "max-ratio": 4, "why": "x"})",
             "/default/pairs/0/floor", "third configuration"}),
-    [](const ::testing::TestParamInfo<Bad>& param_info) { return std::string(param_info.param.name); });
+    testing::refusal_name);
 
 }  // namespace
 }  // namespace shadeproof::harness

@@ -131,8 +131,47 @@ INSTANTIATE_TEST_SUITE_P(
         BadGate{"scene_without_why",
                 R"({"version": 1, "why": "w", "default": {"why": "d", "pairs": []},
                     "scenes": {"cube": {"pairs": []}}})",
-                "/scenes/cube", "'why'"}),
+                "/scenes/cube", "'why'"},
+        BadGate{"scene_without_pairs",
+                R"({"version": 1, "why": "w", "default": {"why": "d", "pairs": []},
+                    "scenes": {"cube": {"why": "s"}}})",
+                "/scenes/cube", "'pairs' or 'amend'"},
+        BadGate{"amend_and_pairs",
+                R"({"version": 1, "why": "w", "default": {"why": "d", "pairs": []},
+                    "scenes": {"cube": {"why": "s", "pairs": [], "amend": []}}})",
+                "/scenes/cube/amend", "exclude each other"},
+        BadGate{"amend_nothing",
+                R"({"version": 1, "why": "w", "default": {"why": "d", "pairs": [
+                      {"a": "fast-fast", "why": "x"}]},
+                    "scenes": {"cube": {"why": "s", "amend": [
+                      {"a": "fast-fast", "b": "reference-53", "why": "y"}]}}})",
+                "/scenes/cube/amend/0", "amends no default pair"},
+        BadGate{"amend_in_default",
+                R"({"version": 1, "why": "w", "default": {"why": "d", "amend": []}})",
+                "/default/amend", "unknown key 'amend'"}),
     [](const ::testing::TestParamInfo<BadGate>& param_info) { return std::string(param_info.param.name); });
+
+// "amend" keeps the default pairs and replaces the one with the same a and b, in its place.
+TEST(HarnessGate, AmendReplacesOnlyTheDefaultPairsItLists) {
+  const Gate gate = parse_gate(R"({"version": 1, "why": "w",
+      "default": {"why": "d", "pairs": [
+        {"a": "fast-accurate", "fail": 1e-5, "why": "x"},
+        {"a": "fast-fast", "fail": 1e-4, "why": "y"},
+        {"a": "reference-53", "fail": 0, "fail-ulp": 1, "why": "z"}]},
+      "scenes": {"cube": {"why": "s", "amend": [
+        {"a": "fast-fast", "fail": 1e-3, "why": "looser here"}]}}})",
+                               "gate.json", kScenes);
+  const auto& cube = gate.pairs_for("cube");
+  ASSERT_EQ(cube.size(), 3u);
+  EXPECT_EQ(cube[0].a, "fast-accurate");
+  EXPECT_EQ(cube[0].thresholds.fail, 1e-5);
+  EXPECT_EQ(cube[1].a, "fast-fast");
+  EXPECT_EQ(cube[1].thresholds.fail, 1e-3);
+  EXPECT_EQ(cube[1].why, "looser here");
+  EXPECT_EQ(cube[1].pointer, "/scenes/cube/amend/0");
+  EXPECT_EQ(cube[2].a, "reference-53");
+  EXPECT_EQ(gate.pairs_for("sphere")[1].thresholds.fail, 1e-4);  // the default elsewhere
+}
 
 // The checked-in gate of the standard suite is valid against the suite's scenes.
 TEST(HarnessGate, StandardSuiteGateIsValid) {

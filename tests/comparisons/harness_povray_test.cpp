@@ -18,11 +18,12 @@ namespace fs = std::filesystem;
 using testing::make_temp_dir;
 using testing::tiny_scene;
 
-// 8.63e-6: half a 16-bit step plus 1e-6 (docs/povray.md); 4.9e-4: half floats above 1.
+// 0.566 of each value's own step: half a 16-bit step of its exposure plus 1e-6 of the
+// exposure's full scale (docs/povray.md, "Exposures").
 const char* kGate = R"({"version": 1, "why": "povray against the raycast truth",
   "default": {"why": "each scene", "pairs": [
-    {"a": "povray", "b": "reference-raycast", "fail": 8.63e-6, "failrelative": 4.9e-4,
-     "allow-coverage": 0, "why": "16-bit quantisation, float colours, half floats above 1"}]}})";
+    {"a": "povray", "b": "reference-raycast", "fail-steps": 0.566,
+     "allow-coverage": 0, "why": "16-bit quantisation at each value's exposure, float colours"}]}})";
 
 // 16×16: POV-Ray costs ~0.7 s per render whatever the size.
 std::string small_scene(const std::string& name, const std::string& shading) {
@@ -114,6 +115,8 @@ TEST_F(HarnessPovray, TinySuiteEndToEnd) {
   EXPECT_EQ(phong.metrics.at("coverage_only_a") + phong.metrics.at("coverage_only_b"), 0.0);
   EXPECT_GT(phong.metrics.at("compared_pixels"), 50.0);  // the cube's covered pixels
   EXPECT_LE(phong.metrics.at("max_abs"), 8.63e-6);
+  EXPECT_LE(phong.metrics.at("max_steps"), 0.566);
+  EXPECT_GT(phong.metrics.at("max_steps"), 0.0);
   EXPECT_EQ(code, 0);
   for (const SceneRecord& r : s.scenes) {
     for (const RenderRecord& render : r.renders) {
@@ -122,6 +125,22 @@ TEST_F(HarnessPovray, TinySuiteEndToEnd) {
       }
       if (r.name == "beta_phong") {
         EXPECT_EQ(render.status, RenderStatus::rendered) << render.configuration;
+        // Each render's error against the truth of its own visibility: POV-Ray against the
+        // raycast truth (a figure of its shading, not of raster silhouettes), and
+        // reference-raycast is a truth itself.
+        if (render.configuration == "povray") {
+          EXPECT_EQ(render.error_against, "reference-raycast");
+          ASSERT_TRUE(render.error.has_value());
+          EXPECT_LE(render.error->at("max_abs"), 8.63e-6);
+          EXPECT_EQ(render.error->at("coverage_only_a") + render.error->at("coverage_only_b"), 0.0);
+        }
+        if (render.configuration == "reference-raycast") {
+          EXPECT_EQ(render.error_against, "");
+          EXPECT_FALSE(render.error.has_value());
+        }
+        if (render.configuration == "truth") {
+          EXPECT_EQ(render.error_against, "");
+        }
       }
     }
   }

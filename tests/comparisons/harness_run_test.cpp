@@ -269,8 +269,8 @@ TEST_F(HarnessRun, ErrorsReportHasARowPerRenderWithItsFigures) {
       std::string row = "| " + r.configuration + " | " + status_name(r.status) + " | ";
       if (r.status == RenderStatus::rendered) {
         row += format_short(r.timing.median) + " | ";
-        if (r.error) row += format_short(r.error->at("max_abs")) + " | " +
-                            format_short(r.error->at("max_ulp")) + " |";
+        if (r.error) row += r.error_against + " | " + format_short(r.error->at("max_abs")) +
+                            " | " + format_short(r.error->at("max_ulp")) + " |";
       }
       EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
       ++rows;

@@ -33,10 +33,11 @@ Worst compare(const model::Image& pov, const model::Image& ref, double relative)
       const float* b[3] = {&ref.r[k], &ref.g[k], &ref.b[k]};
       for (int c = 0; c < 3; ++c) {
         const double p = *a[c], r = *b[c];
-        // Excess over the allowed error at this value: below 1 the value is from the 16-bit
-        // PNG (half a step, checked by the caller, plus `relative`); at 1 and above it is from
-        // POV-Ray's half-float EXR, whose rounding is half an ulp: 2^-11 relative.
-        const double allowed = p >= 1 ? 0x1p-11 * p : relative * std::max(std::abs(r), 1.0);
+        // Excess over the allowed error at this value: half its own step (the 16-bit step of
+        // the exposure 2^-k it was read at, 2^k/65535) plus `relative` of that exposure's full
+        // scale 2^k for POV-Ray's float32 arithmetic.
+        const double step = pov.step[static_cast<std::size_t>(c)][k];
+        const double allowed = step * (0.5 + relative * 65535.0);
         const double e = std::abs(p - r) - allowed;
         if (e > worst.error || worst.x < 0) worst = {e, x, y, c, p, r};
       }
@@ -59,9 +60,10 @@ void render_both(const std::string& file, int size, model::Image& pov, model::Im
   ref = reference::render(scene, options);
 }
 
-// The threshold: POV-Ray's 16-bit output is within half a step (7.63e-6) of its own value;
-// its colours are float32 and its mesh vertices and normals are stored as float (relative
-// rounding 6e-8, a few operations: ~1e-6 relative), so |POV − reference| ≤ 7.63e-6 + 1e-6.
+// The threshold: POV-Ray's 16-bit output at exposure 2^-k is within half a step (2^k·7.63e-6)
+// of its own value; its colours are float32 and its mesh vertices and normals are stored as
+// float (relative rounding 6e-8, a few operations: ~1e-6 of the exposure's full scale 2^k),
+// so |POV − reference| ≤ 2^k·(7.63e-6 + 1e-6).
 constexpr double kRelative = 1e-6;
 
 class EndToEnd : public ::testing::TestWithParam<const char*> {};
@@ -71,6 +73,7 @@ TEST_P(EndToEnd, PovrayMatchesTheReferenceRaycast) {
   model::Image pov, ref;
   render_both(GetParam(), 24, pov, ref);
   if (HasFatalFailure()) return;
+  ASSERT_TRUE(pov.has_step()) << GetParam();
   const Worst w = compare(pov, ref, kRelative);
   // Not a vacuous match: the scene is lit somewhere.
   EXPECT_GT(*std::max_element(ref.r.begin(), ref.r.end()), 0.1f) << GetParam();
@@ -86,7 +89,7 @@ TEST_P(EndToEnd, PovrayMatchesTheReferenceRaycast) {
   EXPECT_EQ(coverage_differs, 0) << GetParam();
   EXPECT_GT(covered, 0) << GetParam();
   EXPECT_LT(covered, static_cast<int>(pov.pixel_count())) << GetParam() << ": no background";
-  EXPECT_LE(w.error, kHalfStep) << GetParam() << ": worst pixel (" << w.x << ", " << w.y
+  EXPECT_LE(w.error, 0.0) << GetParam() << ": worst pixel (" << w.x << ", " << w.y
                                 << ") channel " << w.channel << ": POV-Ray " << w.pov
                                 << ", reference " << w.ref;
 }

@@ -9,7 +9,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -118,16 +120,34 @@ TEST(PovrayRunner, HangingProcessIsKilledAtTheLimit) {
   fs::remove_all(dir_pattern);
 }
 
-// The tiny scene can exceed 1 (Ka·Ia + Kd + Ks = 1.25 at d = 0): 16-bit PNG and, for what
-// clips there, EXR. With Ks = 0.2 the bound is 0.95: 16-bit PNG alone.
-TEST(PovrayRunner, OutputFormatFollowsTheValueBound) {
+// Exposures 2^0, 2^-1, … until nothing covered clips: the tiny scene at exposure 2^8 (every
+// light quantity ×256) reaches past 1, so it takes as many 16-bit PNG runs as its brightest
+// value needs — the first exposure 2^-k where it lies below 1 is the last — and never the
+// half-float EXR.
+TEST(PovrayRunner, ExposuresGoOnUntilNothingClips) {
   SHADEPROOF_REQUIRE_POVRAY();
   Log log;
-  const auto image = render(tiny_scene(), Options{}, &log);
-  EXPECT_EQ(log.output_format, "png16+exr-half");
-  EXPECT_NE(log.command.find("+FN16"), std::string::npos);
-  EXPECT_NE(log.command.find("+FE"), std::string::npos);
-  EXPECT_EQ(image.width, 4);
+  model::Scene scene = at_exposure(tiny_scene(), -8);
+  scene.camera.width = 32;  // 4×2 pixel centres miss the triangle
+  scene.camera.height = 16;
+  const auto image = render(scene, Options{}, &log);
+  const int exposures = std::stoi(image.metadata.at("shadeproof:povray_exposures"));
+  float brightest = 0;
+  for (std::size_t k = 0; k < image.pixel_count(); ++k)
+    if (image.coverage[k] != 0.0f) brightest = std::max({brightest, image.r[k], image.g[k], image.b[k]});
+  ASSERT_GT(brightest, 2.0f);
+  // Below 1 at 2^-(exposures − 1) (at most 65534/65535 there), clipped at the one before.
+  EXPECT_LE(brightest, std::ldexp(65534.0f / 65535.0f, exposures - 1));
+  EXPECT_GE(brightest, std::ldexp(65534.0f / 65535.0f, exposures - 2));
+  EXPECT_EQ(log.output_format, "png16-exposures (" + std::to_string(exposures) +
+                                   " exposures, 2^0 to 2^-" + std::to_string(exposures - 1) + ")");
+  std::size_t runs = 0;
+  for (auto at = log.command.find("+FN16"); at != std::string::npos;
+       at = log.command.find("+FN16", at + 1))
+    ++runs;
+  EXPECT_EQ(runs, static_cast<std::size_t>(exposures));
+  EXPECT_EQ(log.command.find("+FE"), std::string::npos);
+  EXPECT_EQ(image.width, 32);
 }
 
 TEST(PovrayRunner, SuccessfulRenderLeavesNothingBehind) {
@@ -140,7 +160,7 @@ TEST(PovrayRunner, SuccessfulRenderLeavesNothingBehind) {
   EXPECT_EQ(image.width, 4);
   EXPECT_EQ(image.height, 2);
   EXPECT_EQ(image.metadata.at("shadeproof:coverage"), "alpha");
-  EXPECT_EQ(log.output_format, "png16");
+  EXPECT_EQ(log.output_format, "png16-exposures (1 exposure)");
   EXPECT_NE(log.version.find("3.7"), std::string::npos);
   EXPECT_NE(log.command.find("+FN16"), std::string::npos);
   EXPECT_TRUE(tmp.empty()) << tmp.listing();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace shadeproof::compare {
 namespace {
@@ -33,10 +34,13 @@ double idiff_relative(double a, double b, double f) {
   return mean_magnitude > 0.0 ? f / mean_magnitude : 0.0;
 }
 
-// Whether one channel is outside every tolerance of one level (fail or warn).
-bool outside(double f, double relative, std::uint64_t ulps, double absolute_limit,
-             double relative_limit, const std::optional<std::uint64_t>& ulp_limit) {
-  return f > absolute_limit && relative > relative_limit && (!ulp_limit || ulps > *ulp_limit);
+// Whether one channel is outside every tolerance of one level (fail or warn); `steps` is
+// |a − b| in units of B's step (when B has steps).
+bool outside(double f, double relative, std::uint64_t ulps, double steps, double absolute_limit,
+             double relative_limit, const std::optional<std::uint64_t>& ulp_limit,
+             const std::optional<double>& steps_limit) {
+  return f > absolute_limit && relative > relative_limit && (!ulp_limit || ulps > *ulp_limit) &&
+         (!steps_limit || steps > *steps_limit);
 }
 
 void keep_if_larger(double value, double& best, Extreme& at, int x, int y, int c, float a,
@@ -56,6 +60,11 @@ ColourErrors compare_colour(const model::Image& a, const model::Image& b,
   const std::array<const model::Channel<float>*, 3> plane_a = {&a.r, &a.g, &a.b};
   const std::array<const model::Channel<float>*, 3> plane_b = {&b.r, &b.g, &b.b};
   const double inf = std::numeric_limits<double>::infinity();
+  if ((thresholds.fail_steps || thresholds.warn_steps) && !b.has_step())
+    throw std::invalid_argument(
+        "a threshold in steps (fail-steps, warn-steps) needs the step channels of image B "
+        "(under test), and it has none");
+  const bool steps = b.has_step();
 
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
@@ -110,10 +119,18 @@ ColourErrors compare_colour(const model::Image& a, const model::Image& b,
         keep_if_larger(floored, channel.max_relative, channel.max_relative_at, x, y, c, va, vb);
         keep_if_larger(floored, result.max_relative, result.max_relative_at, x, y, c, va, vb);
         const double relative = idiff_relative(da, db, f);
-        warned = warned || outside(f, relative, *ulps, thresholds.warn, thresholds.warn_relative,
-                                   thresholds.warn_ulp);
-        failed = failed || outside(f, relative, *ulps, thresholds.fail, thresholds.fail_relative,
-                                   thresholds.fail_ulp);
+        double in_steps = 0.0;
+        if (steps) {
+          const double step = b.step[static_cast<std::size_t>(c)][i];
+          in_steps = step > 0.0 ? f / step : inf;
+          keep_if_larger(in_steps, result.max_steps, result.max_steps_at, x, y, c, va, vb);
+        }
+        warned = warned || outside(f, relative, *ulps, in_steps, thresholds.warn,
+                                   thresholds.warn_relative, thresholds.warn_ulp,
+                                   thresholds.warn_steps);
+        failed = failed || outside(f, relative, *ulps, in_steps, thresholds.fail,
+                                   thresholds.fail_relative, thresholds.fail_ulp,
+                                   thresholds.fail_steps);
       }
       result.warn_pixels += warned ? 1 : 0;
       result.fail_pixels += failed ? 1 : 0;

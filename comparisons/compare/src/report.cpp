@@ -27,13 +27,19 @@ nlohmann::json optional_ulp(const std::optional<std::uint64_t>& ulp) {
   return ulp ? nlohmann::json(*ulp) : nlohmann::json(nullptr);
 }
 
+nlohmann::json optional_number(const std::optional<double>& value) {
+  return value ? number(*value) : nlohmann::json(nullptr);
+}
+
 nlohmann::json thresholds_json(const Thresholds& t) {
   return {{"fail", number(t.fail)},           {"failrelative", number(t.fail_relative)},
           {"failpercent", number(t.fail_percent)}, {"hardfail", number(t.hard_fail)},
           {"fail_ulp", optional_ulp(t.fail_ulp)},  {"warn", number(t.warn)},
           {"warnrelative", number(t.warn_relative)}, {"warnpercent", number(t.warn_percent)},
           {"hardwarn", number(t.hard_warn)},       {"warn_ulp", optional_ulp(t.warn_ulp)},
-          {"allow_failures", t.allow_failures},    {"ignore_coverage", t.ignore_coverage}};
+          {"allow_failures", t.allow_failures},    {"ignore_coverage", t.ignore_coverage},
+          {"fail_steps", optional_number(t.fail_steps)},
+          {"warn_steps", optional_number(t.warn_steps)}};
 }
 
 std::string at_text(const Extreme& at) {
@@ -97,6 +103,9 @@ nlohmann::json to_json(const Comparison& comparison, const std::string& path_a,
         {"threshold_relative_definition", "|a - b| / ((|a| + |b|) / 2), as idiff"},
         {"nan_values", colour.nan_values},
         {"nonfinite_mismatches", colour.nonfinite_mismatches},
+        {"max_steps", number(colour.max_steps)},
+        {"max_steps_at", extreme(colour.max_steps_at)},
+        {"steps_definition", "|a - b| / step(b), B's own output step (its step channels)"},
         {"warn_pixels", colour.warn_pixels},
         {"warn_percent", number(colour.warn_percent)},
         {"fail_pixels", colour.fail_pixels},
@@ -152,13 +161,20 @@ void print_summary(std::ostream& out, const Comparison& comparison, const std::s
     out << "  Non-finite: " << colour.nan_values << " NaN values, "
         << colour.nonfinite_mismatches << " infinity mismatches (counted as failing)\n";
   }
+  if (colour.max_steps != 0.0) {
+    out << "  Max error in B's steps = " << g(colour.max_steps) << " @ "
+        << at_text(colour.max_steps_at) << '\n';
+  }
   auto ulp_text = [](const std::optional<std::uint64_t>& ulp) {
     return ulp ? " and " + std::to_string(*ulp) + " ulp" : std::string();
   };
+  auto steps_text = [](const std::optional<double>& steps) {
+    return steps ? " and " + g(*steps) + " steps" : std::string();
+  };
   out << "  " << colour.warn_pixels << " pixels (" << g(colour.warn_percent) << "%) over "
-      << g(t.warn) << ulp_text(t.warn_ulp) << " (warn)\n";
+      << g(t.warn) << ulp_text(t.warn_ulp) << steps_text(t.warn_steps) << " (warn)\n";
   out << "  " << colour.fail_pixels << " pixels (" << g(colour.fail_percent) << "%) over "
-      << g(t.fail) << ulp_text(t.fail_ulp) << " (fail)\n";
+      << g(t.fail) << ulp_text(t.fail_ulp) << steps_text(t.fail_steps) << " (fail)\n";
   const CoverageDifference& coverage = comparison.coverage;
   out << "  Coverage: " << coverage.only_a << " pixels in A only, " << coverage.only_b
       << " in B only, "

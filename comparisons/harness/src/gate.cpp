@@ -116,6 +116,25 @@ Thresholds read_thresholds(const Reader& in, const json& pair, const std::string
   if (pair.contains("warn-ulp")) t.warn_ulp = count("warn-ulp");
   if (pair.contains("allow-failures")) t.allow_failures = count("allow-failures");
   if (pair.contains("allow-coverage")) t.allow_coverage = count("allow-coverage");
+  if (pair.contains("fail-steps")) {
+    for (const char* key : {"fail", "failrelative", "fail-ulp", "warn", "warnrelative",
+                            "warn-ulp", "floor"}) {
+      if (pair.contains(key)) {
+        in.fail(at(key), std::string("'") + key +
+                             "' does not apply to a pair with 'fail-steps': it is judged in a's "
+                             "own output steps alone");
+      }
+    }
+    t.fail_steps = number("fail-steps", any);
+    if (pair.contains("warn-steps")) {
+      t.warn_steps = number("warn-steps", any);
+      if (*t.warn_steps > *t.fail_steps)
+        in.fail(at("warn-steps"), "warn-steps is above fail-steps: nothing could warn without "
+                                  "failing");
+    }
+  } else if (pair.contains("warn-steps")) {
+    in.fail(at("warn-steps"), "'warn-steps' needs 'fail-steps'");
+  }
   if (pair.contains("floor")) {
     for (const char* key : {"fail", "failrelative", "failpercent", "hardfail", "fail-ulp", "warn",
                             "warnrelative", "warnpercent", "hardwarn", "warn-ulp"}) {
@@ -155,7 +174,7 @@ PairGate read_pair(const Reader& in, const json& pair, const std::string& pointe
                  {"a", "b", "why", "fail", "failrelative", "failpercent", "hardfail", "fail-ulp",
                   "warn", "warnrelative", "warnpercent", "hardwarn", "warn-ulp",
                   "allow-failures", "allow-coverage", "floor", "floor-factor", "floor-ulp",
-                  "max-ratio"});
+                  "max-ratio", "fail-steps", "warn-steps"});
   PairGate gate;
   gate.pointer = pointer;
   if (!pair.contains("a")) in.fail(pointer, "missing required key 'a' (a configuration)");
@@ -183,21 +202,52 @@ PairGate read_pair(const Reader& in, const json& pair, const std::string& pointe
   return gate;
 }
 
-SceneGate read_scene_gate(const Reader& in, const json& entry, const std::string& pointer) {
-  in.expect_keys(entry, pointer, {"why", "pairs"});
-  SceneGate gate;
-  gate.why = in.why(entry, pointer);
-  if (!entry.contains("pairs")) in.fail(pointer, "missing required key 'pairs'");
-  const json& pairs = entry["pairs"];
-  if (!pairs.is_array()) in.fail(pointer + "/pairs", "expected an array");
+// A list of pairs at `key` of `entry`, none of them twice.
+std::vector<PairGate> read_pairs(const Reader& in, const json& entry, const std::string& pointer,
+                                 const char* key) {
+  const json& pairs = entry[key];
+  if (!pairs.is_array()) in.fail(pointer + "/" + key, "expected an array");
+  std::vector<PairGate> out;
   std::set<std::pair<std::string, std::string>> seen;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const std::string at = pointer + "/pairs/" + std::to_string(i);
+    const std::string at = pointer + "/" + key + "/" + std::to_string(i);
     PairGate pair = read_pair(in, pairs[i], at);
     if (!seen.insert({pair.a, pair.b}).second) {
       in.fail(at, "the pair " + pair.a + " / " + pair.b + " is listed twice");
     }
-    gate.pairs.push_back(std::move(pair));
+    out.push_back(std::move(pair));
+  }
+  return out;
+}
+
+// The default entry has "pairs"; a scene's has "pairs" (its own, replacing the default's) or
+// "amend" (the default pairs, each one listed here replaced by the entry of the same a and b).
+SceneGate read_scene_gate(const Reader& in, const json& entry, const std::string& pointer,
+                          const SceneGate* defaults) {
+  if (defaults) in.expect_keys(entry, pointer, {"why", "pairs", "amend"});
+  else in.expect_keys(entry, pointer, {"why", "pairs"});
+  SceneGate gate;
+  gate.why = in.why(entry, pointer);
+  const bool amends = defaults && entry.contains("amend");
+  if (amends && entry.contains("pairs"))
+    in.fail(pointer + "/amend", "'amend' and 'pairs' exclude each other: 'pairs' replaces every "
+                                "default pair, 'amend' those it lists");
+  if (!amends && !entry.contains("pairs"))
+    in.fail(pointer, defaults ? "missing required key 'pairs' or 'amend'"
+                              : "missing required key 'pairs'");
+  if (!amends) {
+    gate.pairs = read_pairs(in, entry, pointer, "pairs");
+    return gate;
+  }
+  gate.pairs = defaults->pairs;
+  for (PairGate& pair : read_pairs(in, entry, pointer, "amend")) {
+    const auto same = std::find_if(gate.pairs.begin(), gate.pairs.end(), [&](const PairGate& d) {
+      return d.a == pair.a && d.b == pair.b;
+    });
+    if (same == gate.pairs.end())
+      in.fail(pair.pointer, "amends no default pair: the default has no pair " + pair.a + " / " +
+                                pair.b);
+    *same = std::move(pair);
   }
   return gate;
 }
@@ -213,7 +263,7 @@ Gate read_gate(const nlohmann::json& document, const std::string& path,
   gate.path = path;
   gate.why = in.why(document, "");
   if (!document.contains("default")) in.fail("", "missing required key 'default'");
-  gate.defaults = read_scene_gate(in, document["default"], "/default");
+  gate.defaults = read_scene_gate(in, document["default"], "/default", nullptr);
   if (document.contains("scenes")) {
     const json& scenes = document["scenes"];
     if (!scenes.is_object()) in.fail("/scenes", "expected an object");
@@ -222,7 +272,7 @@ Gate read_gate(const nlohmann::json& document, const std::string& path,
       if (std::find(scene_names.begin(), scene_names.end(), name) == scene_names.end()) {
         in.fail(at, "no scene '" + name + "' in the suite");
       }
-      gate.scenes[name] = read_scene_gate(in, entry, at);
+      gate.scenes[name] = read_scene_gate(in, entry, at, &gate.defaults);
     }
   }
   return gate;

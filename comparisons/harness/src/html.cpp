@@ -171,6 +171,15 @@ void pair_block(std::ostringstream& out, const PairRecord& p) {
       for (const char* k : ratio_keys) out << "<td>" << metric(p.metrics, k) << "</td>";
       out << "</tr></table>\n";
     }
+    if (p.thresholds.fail_steps && p.metrics.count("max_steps")) {
+      out << "<table><tr>";
+      static const char* steps_keys[] = {"max_steps", "max_steps_x", "max_steps_y",
+                                         "max_steps_channel", "max_steps_a", "max_steps_b"};
+      for (const char* k : steps_keys) out << "<th>" << k << "</th>";
+      out << "</tr><tr>";
+      for (const char* k : steps_keys) out << "<td>" << metric(p.metrics, k) << "</td>";
+      out << "</tr></table>\n";
+    }
   }
   const Thresholds& t = p.thresholds;
   if (!t.floor.empty()) {
@@ -178,6 +187,15 @@ void pair_block(std::ostringstream& out, const PairRecord& p) {
         << xml_escape(t.floor) << " − b| + " << format_short(t.floor_ulp)
         << " ulp(b)) ≤ max-ratio " << format_short(t.max_ratio.value_or(0))
         << ", allow-failures " << t.allow_failures << ", allow-coverage " << t.allow_coverage
+        << ". Why: " << xml_escape(p.why) << "</p>\n";
+    return;
+  }
+  if (t.fail_steps) {
+    out << "<p class=why>Thresholds: |a − b| ≤ " << format_short(*t.fail_steps)
+        << " of a's own output steps (one threshold per value), failpercent "
+        << format_short(t.failpercent);
+    if (t.warn_steps) out << ", warn-steps " << format_short(*t.warn_steps);
+    out << ", allow-failures " << t.allow_failures << ", allow-coverage " << t.allow_coverage
         << ". Why: " << xml_escape(p.why) << "</p>\n";
     return;
   }

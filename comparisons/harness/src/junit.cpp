@@ -13,7 +13,7 @@ std::string numbers(const Metrics& m) {
   for (const char* key : {"max_abs", "mean_abs", "rmse", "psnr", "max_ulp", "mean_ulp",
                           "fail_pixels", "fail_percent", "coverage_only_a", "coverage_only_b",
                           "coverage_id_differs", "ratio_max", "ratio_x", "ratio_y",
-                          "ratio_channel", "ratio_over_pixels"}) {
+                          "ratio_channel", "ratio_over_pixels", "max_steps"}) {
     const auto it = m.find(key);
     if (it != m.end()) out << key << '=' << format_short(it->second) << ' ';
   }

@@ -80,6 +80,39 @@ std::string ratio_table(const Summary& s) {
   return out.str() + "\n";
 }
 
+// Steps pairs: per kind of pair, the worst error in a's own output steps over the scenes and
+// where it is, against fail-steps.
+std::string steps_table(const Summary& s) {
+  struct Worst { double steps = -1; std::string scene; const PairRecord* pair = nullptr; double failing = 0; };
+  std::map<std::string, Worst> worst;
+  for (const SceneRecord& scene : s.scenes) {
+    for (const PairRecord& p : scene.pairs) {
+      const auto it = p.metrics.find("max_steps");
+      if (!p.thresholds.fail_steps || it == p.metrics.end()) continue;
+      Worst& w = worst[p.a + " vs " + p.b];
+      w.failing += p.metrics.count("fail_pixels") ? p.metrics.at("fail_pixels") : 0;
+      if (!(it->second <= w.steps)) w = {it->second, scene.name, &p, w.failing};
+    }
+  }
+  if (worst.empty()) return {};
+  std::ostringstream out;
+  out << "| steps pair | worst |a − b| in a's steps | fail-steps | scene | pixel | channel | a | b "
+         "| pixels over, all scenes |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, w] : worst) {
+    const Metrics& m = w.pair->metrics;
+    const int channel =
+        static_cast<int>(m.count("max_steps_channel") ? m.at("max_steps_channel") : -1);
+    out << "| " << cell(name) << " | " << metric(m, "max_steps") << " | "
+        << format_short(w.pair->thresholds.fail_steps.value_or(0)) << " | " << cell(w.scene)
+        << " | (" << metric(m, "max_steps_x") << ", " << metric(m, "max_steps_y") << ") | "
+        << (channel >= 0 && channel < 3 ? std::string(1, "RGB"[channel]) : std::string("–"))
+        << " | " << metric(m, "max_steps_a") << " | " << metric(m, "max_steps_b") << " | "
+        << format_short(w.failing) << " |\n";
+  }
+  return out.str() + "\n";
+}
+
 // Rows of configuration, status, time and error against the truth for one scene's renders.
 void renders_rows(std::ostringstream& out, const SceneRecord& scene, bool with_scene) {
   for (const RenderRecord& r : scene.renders) {
@@ -93,10 +126,12 @@ void renders_rows(std::ostringstream& out, const SceneRecord& scene, bool with_s
       double differs = 0;
       for (const char* k : {"coverage_only_a", "coverage_only_b", "coverage_id_differs"})
         differs += m.count(k) ? m.at(k) : 0.0;
-      out << metric(m, "max_abs") << " | " << metric(m, "max_ulp") << " | " << metric(m, "rmse")
-          << " | " << format_short(differs);
+      out << cell(r.error_against) << " | " << metric(m, "max_abs") << " | "
+          << metric(m, "max_ulp") << " | " << metric(m, "rmse") << " | " << format_short(differs);
+    } else if (r.error_against.empty()) {
+      out << (r.configuration == "truth" ? "(the truth) | | | |" : "(the raycast truth) | | | |");
     } else {
-      out << (r.configuration == "truth" ? "(the truth) | | |" : "– | – | – | –");
+      out << cell(r.error_against) << " | – | – | – | –";
     }
     out << " | " << cell(r.status == RenderStatus::rendered ? "" : utf8_prefix(r.reason, 120))
         << " |\n";
@@ -110,13 +145,16 @@ std::string errors_report(const Summary& s) {
   out << "# Error against the truth and run time\n\n"
       << "Suite " << cell(s.suite) << ", truth: the reference at " << s.truth_bits << " bits. "
       << "Per configuration and scene: the render's median wall-clock time (seconds, scene "
-         "loading excluded, on the machine that ran it), and its error against the truth over "
-         "the pixels both cover: the largest absolute difference, the largest distance in "
-         "float32 ulps, the RMSE, and the pixels whose coverage or primitive differs.\n\n";
+         "loading excluded, on the machine that ran it), and its error against the truth of "
+         "the same visibility (`against`: the truth, or for POV-Ray, a ray tracer, "
+         "reference-raycast: the truth in raycast visibility) over the pixels both cover: the "
+         "largest absolute difference, the largest distance in float32 ulps, the RMSE, and the "
+         "pixels whose coverage or primitive differs.\n\n";
   auto header = [](bool with_scene) {
     return std::string(with_scene ? "| scene " : "") +
-           "| configuration | status | median s | max abs | max ulp | RMSE | coverage differs | "
-           "why not rendered |\n" + (with_scene ? "|---" : "") + "|---|---|---|---|---|---|---|---|\n";
+           "| configuration | status | median s | against | max abs | max ulp | RMSE | "
+           "coverage differs | why not rendered |\n" + (with_scene ? "|---" : "") +
+           "|---|---|---|---|---|---|---|---|---|\n";
   };
 
   out << "## Each configuration's worst over the suite\n\n"
@@ -196,6 +234,7 @@ std::string markdown_report(const Summary& s) {
   out << " Truth: the reference at " << s.truth_bits << " bits.\n\n";
   out << pairs_table(s);
   out << ratio_table(s);
+  out << steps_table(s);
 
   int listed = 0, unlisted = 0;
   std::ostringstream rows;

@@ -48,6 +48,13 @@ compare::Thresholds library_thresholds(const Thresholds& t) {
   out.warn_percent = t.warnpercent;
   out.hard_warn = t.hardwarn.value_or(std::numeric_limits<double>::infinity());
   out.warn_ulp = t.warn ? t.warn_ulp : (t.warn_ulp ? t.warn_ulp : t.fail_ulp);
+  if (t.fail_steps) {  // judged in a's steps alone (gate.hpp)
+    out.fail = out.warn = 0.0;
+    out.fail_relative = out.warn_relative = 0.0;
+    out.fail_ulp = out.warn_ulp = std::nullopt;
+    out.fail_steps = t.fail_steps;
+    out.warn_steps = t.warn_steps.value_or(*t.fail_steps);
+  }
   out.allow_failures = t.allow_failures;
   // With an allowance, coverage is judged here against it; without one the library fails
   // any coverage difference itself.
@@ -82,7 +89,13 @@ Metrics metrics_of(const compare::Comparison& c) {
                  {"coverage_only_a", d(v.only_a)},
                  {"coverage_only_b", d(v.only_b)},
                  {"coverage_id_differs", d(v.id_differs)},
-                 {"coverage_edge", d(v.edge)}};
+                 {"coverage_edge", d(v.edge)},
+                 {"max_steps", e.max_steps},
+                 {"max_steps_x", d(e.max_steps_at.x)},
+                 {"max_steps_y", d(e.max_steps_at.y)},
+                 {"max_steps_channel", d(e.max_steps_at.channel)},
+                 {"max_steps_a", d(e.max_steps_at.a)},
+                 {"max_steps_b", d(e.max_steps_at.b)}};
 }
 
 }  // namespace
@@ -96,6 +109,12 @@ PairOutcome compare_pair(const model::Image& a, const model::Image& b,
     out.failures.push_back("size differs: " + std::to_string(a.width) + "×" +
                            std::to_string(a.height) + " against " + std::to_string(b.width) +
                            "×" + std::to_string(b.height));
+    return out;
+  }
+  if (thresholds.fail_steps && !b.has_step()) {  // b: the gate's a, under test
+    out.verdict = Verdict::fail;
+    out.failures.push_back("a delivers no output steps (step.R, step.G, step.B), which "
+                           "fail-steps is measured in");
     return out;
   }
   const compare::Comparison c = compare::compare_images(a, b, library_thresholds(thresholds));

@@ -250,15 +250,18 @@ SceneRecord run_scene(const SuiteScene& entry, const model::Scene& loaded,
     rendered[r.configuration] = {&r, it == images.end() ? nullptr : &it->second};
   }
 
-  // Error against the truth, for the error-versus-time table and plot (no thresholds: the
-  // figures only).
-  const auto truth = images.find("truth");
+  // Error against the truth of the same visibility, for the error-versus-time table and plot
+  // (no thresholds: the figures only). POV-Ray traces rays: it is measured against
+  // reference-raycast, the truth in raycast visibility (against the raster truth its
+  // silhouettes alone would make its error ~1, which says nothing of its shading).
   for (RenderRecord& r : scene.renders) {
+    const bool truth_itself = r.configuration == "truth" || r.configuration == "reference-raycast";
+    if (truth_itself) r.error_against.clear();
+    else if (r.configuration == "povray") r.error_against = "reference-raycast";
     const auto it = images.find(r.configuration);
-    if (r.configuration == "truth" || it == images.end() || truth == images.end() ||
-        !comparison_available()) {
+    const auto truth = images.find(r.error_against);
+    if (truth_itself || it == images.end() || truth == images.end() || !comparison_available())
       continue;
-    }
     r.error = compare_pair(truth->second, it->second, Thresholds{}).metrics;
   }
 

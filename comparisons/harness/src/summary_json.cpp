@@ -52,7 +52,9 @@ json thresholds_json(const Thresholds& t) {
               {"floor", t.floor.empty() ? json(nullptr) : json(t.floor)},
               {"floor-factor", number(t.floor_factor)},
               {"floor-ulp", number(t.floor_ulp)},
-              {"max-ratio", optional_number(t.max_ratio)}};
+              {"max-ratio", optional_number(t.max_ratio)},
+              {"fail-steps", optional_number(t.fail_steps)},
+              {"warn-steps", optional_number(t.warn_steps)}};
 }
 
 json render_json(const RenderRecord& r) {
@@ -67,6 +69,7 @@ json render_json(const RenderRecord& r) {
            {"preview", r.preview},
            {"image", r.image}};
   out["error"] = r.error ? metrics_json(*r.error) : json(nullptr);
+  out["error-against"] = r.error_against.empty() ? json(nullptr) : json(r.error_against);
   return out;
 }
 
@@ -177,6 +180,9 @@ Thresholds read_thresholds(const In& in, const json& v, const std::string& w) {
   if (v.contains("floor-factor")) t.floor_factor = num("floor-factor");
   if (v.contains("floor-ulp")) t.floor_ulp = num("floor-ulp");
   if (v.contains("max-ratio")) t.max_ratio = opt("max-ratio");
+  // So did the steps keys: a summary without them has no steps pair.
+  if (v.contains("fail-steps")) t.fail_steps = opt("fail-steps");
+  if (v.contains("warn-steps")) t.warn_steps = opt("warn-steps");
   return t;
 }
 
@@ -194,6 +200,17 @@ RenderRecord read_render(const In& in, const json& v, const std::string& w) {
   r.image = in.str(in.at(v, "image", w), w + "/image");
   const json& error = in.at(v, "error", w);
   if (!error.is_null()) r.error = in.metrics(error, w + "/error");
+  // Came later: a summary without it measured every error against the truth.
+  if (v.contains("error-against")) {
+    const json& against = v["error-against"];
+    if (against.is_null()) {
+      r.error_against.clear();
+    } else {
+      r.error_against = in.str(against, w + "/error-against");
+      if (r.error_against != "truth" && r.error_against != "reference-raycast")
+        in.fail(w + "/error-against", "expected \"truth\", \"reference-raycast\" or null");
+    }
+  }
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include "shadeproof/model/temp_dir.hpp"
 #include "shadeproof/povray/povray_runner.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +19,10 @@ namespace shadeproof::povray {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The lowest exposure render() uses, 2^-kMaxExposure: values up to 2^30 ≈ 1.07e9 are read from
+// 16-bit PNGs (at most 31 runs of ~0.7 s each); beyond, from POV-Ray's half-float EXR.
+constexpr int kMaxExposure = 30;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -59,6 +64,10 @@ std::string first_line_with(const std::string& text, const std::string& what) {
 // one. There POV-Ray's straight colour is multiplied by A: the colour over a
 // black background, i.e. env = 0 for the transmitted ray. A missing alpha channel is taken
 // as covered everywhere and counted as partial.
+// With steps (render's exposures), a partial pixel's step doubles: its straight value is off by
+// up to half its step and its 16-bit alpha by half of 1/65535 (which, times a straight value of
+// at most the exposure's full scale, is up to half the step again), so A·value is off by up to
+// one step, half of twice the step.
 std::size_t alpha_to_coverage(model::Image& image) {
   if (image.coverage.size() != image.pixel_count()) {
     image.coverage.assign(image.pixel_count(), 1.0f);
@@ -72,11 +81,15 @@ std::size_t alpha_to_coverage(model::Image& image) {
       image.r[k] *= a;
       image.g[k] *= a;
       image.b[k] *= a;
+      if (image.has_step()) {
+        for (auto& step : image.step) step[k] *= 2.0f;
+      }
     }
     a = a > 0.0f ? 1.0f : 0.0f;
   }
   return partial;
 }
+
 
 // POV-Ray writes colour 0 where alpha is 0 (straight alpha); our images hold the background
 // colour there. It is the scene's background rounded as POV-Ray's 16-bit output rounds
@@ -98,6 +111,22 @@ void fill_background(model::Image& image, const model::Vec3& background) {
 }
 
 }  // namespace
+
+model::Scene at_exposure(const model::Scene& scene, int k) {
+  model::Scene exposed = scene;
+  const double f = std::ldexp(1.0, -k);
+  for (auto& light : exposed.lights) {
+    light.ambient *= f;
+    light.diffuse *= f;
+    light.specular *= f;
+  }
+  exposed.global_ambient *= f;
+  for (auto& material : exposed.materials) material.emission *= f;
+  exposed.background *= f;
+  auto& e = exposed.environment;
+  for (model::Color* c : {&e.zenith, &e.horizon, &e.ground, &e.checker}) *c *= f;
+  return exposed;
+}
 
 std::vector<TermClass> classify(const model::Scene& scene) {
   return detail::map_scene(scene).terms;
@@ -132,8 +161,11 @@ bool available(const Options& options, std::string* why) {
   return true;
 }
 
-model::Image run_sdl(const std::string& sdl, int width, int height, OutputFormat format,
-                     const Options& options, Log* log) {
+namespace {
+
+// One POV-Ray run: the image as POV-Ray wrote it, its alpha in `coverage` untouched.
+model::Image run_povray(const std::string& sdl, int width, int height, OutputFormat format,
+                        const Options& options, Log* log) {
   TempDir dir("shadeproof-povray");
   if (options.keep_files) dir.keep();
   {
@@ -172,13 +204,25 @@ model::Image run_sdl(const std::string& sdl, int width, int height, OutputFormat
     throw model::IoError(image_path.string() + ": POV-Ray wrote " + std::to_string(image.width) +
                          "×" + std::to_string(image.height) + ", not " + std::to_string(width) +
                          "×" + std::to_string(height));
-  // read_png/read_exr put POV-Ray's alpha into the coverage channel as it is.
+  return image;  // read_png/read_exr put POV-Ray's alpha into the coverage channel as it is
+}
+
+// Coverage, id, depth and metadata of an image read by run_povray.
+void finish_image(model::Image& image, const std::string& format) {
   const std::size_t partial = alpha_to_coverage(image);
   image.id.assign(image.pixel_count(), 0u);
   image.depth.assign(image.pixel_count(), std::numeric_limits<float>::infinity());
   image.metadata["shadeproof:coverage"] = partial == 0 ? "alpha" : "unknown";
   if (partial != 0) image.metadata["shadeproof:povray_partial_alpha"] = std::to_string(partial);
-  image.metadata["shadeproof:povray_format"] = format == OutputFormat::png16 ? "png16" : "exr-half";
+  image.metadata["shadeproof:povray_format"] = format;
+}
+
+}  // namespace
+
+model::Image run_sdl(const std::string& sdl, int width, int height, OutputFormat format,
+                     const Options& options, Log* log) {
+  model::Image image = run_povray(sdl, width, height, format, options, log);
+  finish_image(image, format == OutputFormat::png16 ? "png16" : "exr-half");
   return image;
 }
 
@@ -194,33 +238,79 @@ model::Image render(const model::Scene& scene, const Options& options, Log* log)
     if (!available(options, &version)) throw model::BackendUnavailable("povray: " + version);
     if (log) log->version = version;
   }
-  // 16-bit PNG (step 1/65535) when no value can exceed 1. Otherwise both: the PNG where it did
-  // not clip (code < 65535), POV-Ray's half-float EXR (relative step 2^-11, ~60× coarser)
-  // only where it did: the finest value POV-Ray can give for every pixel, for one extra run.
-  const std::string sdl = export_sdl(scene);
+  // Exposures 2^0, 2^-1, 2^-2, …, 16-bit PNG each (step 1/65535), until no covered value
+  // clips; each value is read from the first exposure where it is below 1 (the largest it is
+  // there), so a value in [2^(k−1), 2^k) is known to half of 2^k/65535: its step. Values still
+  // clipped at kMaxExposure (beyond 2^kMaxExposure) come from POV-Ray's half-float EXR at that
+  // exposure, their step the half's ulp.
   const int w = scene.camera.width, h = scene.camera.height;
-  model::Image image = run_sdl(sdl, w, h, OutputFormat::png16, options, log);
-  if (detail::value_bound(scene) > 1.0) {
-    Log exr_log;
-    const model::Image exr = run_sdl(sdl, w, h, OutputFormat::exr, options, log ? &exr_log : nullptr);
-    std::size_t from_exr = 0;
-    for (auto [png_channel, exr_channel] :
-         {std::pair{&image.r, &exr.r}, std::pair{&image.g, &exr.g}, std::pair{&image.b, &exr.b}}) {
-      for (std::size_t k = 0; k < png_channel->size(); ++k) {
-        // 65535/65535 is the only code read as 1; uncovered pixels take the background below.
-        if ((*png_channel)[k] < 1.0f || image.coverage[k] == 0.0f) continue;
-        (*png_channel)[k] = (*exr_channel)[k];
-        ++from_exr;
+  model::Image image = run_povray(export_sdl(scene), w, h, OutputFormat::png16, options, log);
+  const std::size_t n = image.pixel_count();
+  const std::array<model::Channel<float>*, 3> planes = {&image.r, &image.g, &image.b};
+  const float png_step = static_cast<float>(1.0 / 65535.0);
+  std::vector<std::size_t> clipped;  // 3·pixel + channel, covered and read as 1 (code 65535)
+  for (std::size_t c = 0; c < 3; ++c) {
+    image.step[c].assign(n, png_step);
+    for (std::size_t k = 0; k < n; ++k)
+      if (image.coverage[k] != 0.0f && (*planes[c])[k] >= 1.0f) clipped.push_back(3 * k + c);
+  }
+  auto add_log = [&](const Log& more) {
+    if (!log) return;
+    log->command += "; " + more.command;
+    log->seconds += more.seconds;
+    log->stderr_text += more.stderr_text;
+  };
+  // Renders exposure 2^-k in `format` and takes from it every clipped value that `take`
+  // accepts (its value and step at that exposure, times 2^k); the others stay clipped.
+  auto read_exposure = [&](int k, OutputFormat format, auto take) {
+    Log more;
+    const model::Image next = run_povray(export_sdl(at_exposure(scene, k)), w, h, format,
+                                         options, log ? &more : nullptr);
+    add_log(more);
+    const std::array<const model::Channel<float>*, 3> next_planes = {&next.r, &next.g, &next.b};
+    const float scale = std::ldexp(1.0f, k);  // exact: a power of two
+    std::vector<std::size_t> still;
+    for (const std::size_t i : clipped) {
+      const std::size_t p = i / 3, c = i % 3;
+      const float v = (*next_planes[c])[p];
+      float step = 0.0f;
+      if (!take(v, step)) {
+        still.push_back(i);
+        continue;
       }
+      (*planes[c])[p] = v * scale;
+      image.step[c][p] = step * scale;
     }
-    image.metadata["shadeproof:povray_format"] = "png16+exr-half";
-    image.metadata["shadeproof:povray_exr_values"] = std::to_string(from_exr);
-    if (log) {
-      log->output_format = "png16+exr-half";
-      log->command += "; " + exr_log.command;
-      log->seconds += exr_log.seconds;
-      log->stderr_text += exr_log.stderr_text;
-    }
+    clipped = std::move(still);
+  };
+  int exposure = 0;
+  while (!clipped.empty() && exposure < kMaxExposure) {
+    // v = code/65535 rounded to float; 1 is the clipped code 65535.
+    read_exposure(++exposure, OutputFormat::png16, [&](float v, float& step) {
+      step = png_step;
+      return v < 1.0f;
+    });
+  }
+  const std::size_t from_exr = clipped.size();
+  if (!clipped.empty()) {
+    read_exposure(exposure, OutputFormat::exr, [](float v, float& step) {
+      // A half in [2^(e−1), 2^e) lies on a grid of 2^(e−11); +inf has no step (0: any
+      // difference from it fails).
+      int e = 0;
+      std::frexp(v, &e);
+      step = std::isfinite(v) ? std::ldexp(1.0f, e - 11) : 0.0f;
+      return true;
+    });
+  }
+  finish_image(image, from_exr > 0 ? "png16-exposures+exr-half" : "png16-exposures");
+  image.metadata["shadeproof:povray_exposures"] = std::to_string(exposure + 1);
+  if (from_exr > 0) image.metadata["shadeproof:povray_exr_values"] = std::to_string(from_exr);
+  if (log) {
+    log->output_format = image.metadata["shadeproof:povray_format"] +
+                         (exposure == 0 ? std::string(" (1 exposure)")
+                                        : " (" + std::to_string(exposure + 1) +
+                                              " exposures, 2^0 to 2^-" +
+                                              std::to_string(exposure) + ")");
   }
   fill_background(image, scene.background);
   return image;

@@ -67,8 +67,4 @@ struct Mapping {
 
 Mapping map_scene(const model::Scene& scene);
 
-// The largest value any pixel can take (an upper bound, +inf when unbounded): above 1 the
-// image is read from EXR, otherwise from a 16-bit PNG (which clips at 1).
-double value_bound(const model::Scene& scene);
-
 }  // namespace shadeproof::povray::detail

@@ -2,12 +2,14 @@
 //
 // Layout written: R, G, B (linear colour), A (coverage), Z (depth) as FLOAT and `id` as UINT,
 // one scanline image, ZIP compression (lossless: every float survives bit for bit), data
-// window = display window = [0, W−1]×[0, H−1]. Metadata entries are string attributes.
+// window = display window = [0, W−1]×[0, H−1]. Metadata entries are string attributes. An
+// image with steps (Image::step) adds step.R, step.G and step.B as FLOAT.
 //
 // Layout read: any scanline or tiled single-part file whose channels include R, G, B (or Y
 // alone, taken as grey), stored as HALF, FLOAT or UINT; OpenEXR converts to the slice type
 // (HALF → FLOAT is exact). A, Z and id are read when present; otherwise coverage is 1, depth
-// +inf and id 0. The image is the file's data window (its origin dropped).
+// +inf and id 0. The steps are read when all three step channels are present, and each must
+// be finite and ≥ 0. The image is the file's data window (its origin dropped).
 #include "shadeproof/model/errors.hpp"
 #include "shadeproof/model/files.hpp"
 #include "shadeproof/model/image.hpp"
@@ -26,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -44,6 +47,9 @@ constexpr std::array<std::string_view, 15> kReservedAttributes = {
     "lineOrder",          "pixelAspectRatio",  "screenWindowCenter",
     "screenWindowWidth",  "tiles",             "type",       "name",
     "version",            "chunkCount",        "view",       "multiView"};
+
+// The channels of Image::step, in R, G, B order.
+constexpr std::array<const char*, 3> kStepChannels = {"step.R", "step.G", "step.B"};
 
 bool is_reserved_attribute(std::string_view name) {
   for (std::string_view reserved : kReservedAttributes) {
@@ -95,7 +101,9 @@ void write_exr(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       n != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) ||
       image.g.size() != n || image.b.size() != n || image.coverage.size() != n ||
-      image.id.size() != n || image.depth.size() != n) {
+      image.id.size() != n || image.depth.size() != n ||
+      (image.has_step() && (image.step[0].size() != n || image.step[1].size() != n ||
+                            image.step[2].size() != n))) {
     throw IoError(path + ": cannot write an image whose size is " +
                   std::to_string(image.width) + "x" + std::to_string(image.height) +
                   " and whose channels do not all hold width·height values");
@@ -118,6 +126,9 @@ void write_exr(const std::string& path, const Image& image) {
     Imf::ChannelList& channels = header.channels();
     for (const char* name : {"R", "G", "B", "A", "Z"}) channels.insert(name, Imf::Channel(Imf::FLOAT));
     channels.insert("id", Imf::Channel(Imf::UINT));
+    if (image.has_step()) {
+      for (const char* name : kStepChannels) channels.insert(name, Imf::Channel(Imf::FLOAT));
+    }
 
     Imf::FrameBuffer frame;
     frame.insert("R", planar_slice(Imf::FLOAT, image.r, image.width));
@@ -126,6 +137,10 @@ void write_exr(const std::string& path, const Image& image) {
     frame.insert("A", planar_slice(Imf::FLOAT, image.coverage, image.width));
     frame.insert("Z", planar_slice(Imf::FLOAT, image.depth, image.width));
     frame.insert("id", planar_slice(Imf::UINT, image.id, image.width));
+    if (image.has_step()) {
+      for (std::size_t c = 0; c < 3; ++c)
+        frame.insert(kStepChannels[c], planar_slice(Imf::FLOAT, image.step[c], image.width));
+    }
 
     // Our own stream, so that a failed final write (the line offset table, written by the
     // OutputFile destructor, which swallows errors) is still seen: the stream state is checked
@@ -234,8 +249,30 @@ Image read_exr_stream(Imf::IStream& stream, const std::string& path,
                               sizeof(float)));
     frame.insert("id", shifted(planar_slice(Imf::UINT, image.id, width, 0.0),
                                sizeof(std::uint32_t)));
+    const bool steps = channels.findChannel(kStepChannels[0]) &&
+                       channels.findChannel(kStepChannels[1]) &&
+                       channels.findChannel(kStepChannels[2]);
+    if (steps) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        image.step[c].assign(image.pixel_count(), 0.0f);
+        frame.insert(kStepChannels[c],
+                     shifted(planar_slice(Imf::FLOAT, image.step[c], width), sizeof(float)));
+      }
+    }
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
+    if (steps) {  // a step is a tolerance: NaN, negative or infinite ones mean nothing
+      for (std::size_t c = 0; c < 3; ++c) {
+        for (std::size_t k = 0; k < image.pixel_count(); ++k) {
+          const float v = image.step[c][k];
+          if (!(v >= 0.0f) || std::isinf(v))
+            throw IoError(path + ": channel " + kStepChannels[c] + " at x " +
+                          std::to_string(k % static_cast<std::size_t>(width)) + ", y " +
+                          std::to_string(k / static_cast<std::size_t>(width)) +
+                          " is not a finite step ≥ 0");
+        }
+      }
+    }
     if (grey) {
       image.g = image.r;
       image.b = image.r;

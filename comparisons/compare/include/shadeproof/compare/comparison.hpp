@@ -85,6 +85,10 @@ struct ColourErrors {
   double max_relative = 0.0;
   Extreme max_relative_at;
   std::uint64_t nan_values = 0, nonfinite_mismatches = 0;
+  // When image B (under test) has steps (model::Image::step): the largest |a − b| / step_c(b)
+  // (+inf where a value differs with a step of 0), and where.
+  double max_steps = 0.0;
+  Extreme max_steps_at;
   std::uint64_t warn_pixels = 0, fail_pixels = 0;
   double warn_percent = 0.0, fail_percent = 0.0;
 };

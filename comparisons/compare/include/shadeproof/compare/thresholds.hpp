@@ -3,7 +3,9 @@
 // A compared pixel FAILS when one of its channels c has
 //     |a_c − b_c| > fail  and  rel_c > fail_relative  and  ulps_c > fail_ulp
 // where rel_c = |a_c − b_c| / ((|a_c| + |b_c|)/2) (0 when both are 0; idiff's definition) and
-// an unset fail_ulp is no condition. Every threshold is a tolerance: the pixel fails only when
+// an unset fail_ulp is no condition; with fail_steps set, also |a_c − b_c| > fail_steps ·
+// step_c, step_c the output step of image B (under test) at that value
+// (Thresholds::fail_steps). Every threshold is a tolerance: the pixel fails only when
 // it is outside all of them. It WARNS likewise with the warn thresholds. A channel where
 // exactly one value is NaN, or the values differ and one is infinite, warns and fails always.
 //
@@ -42,6 +44,13 @@ struct Thresholds {
   std::optional<std::uint64_t> warn_ulp;
   std::uint64_t allow_failures = 0;
   bool ignore_coverage = false;
+  // Tolerances in units of the output step of image B, the image under test
+  // (model::Image::step, e.g. POV-Ray's 16-bit step of the exposure a value came from): a
+  // channel is outside it when |a_c − b_c| > steps · step_c(b), one threshold per value.
+  // Unset: no condition. Set, image B must have steps (compare_colour throws
+  // std::invalid_argument otherwise).
+  std::optional<double> fail_steps;
+  std::optional<double> warn_steps;
 };
 
 enum class Verdict { kPass, kWarning, kFailure };

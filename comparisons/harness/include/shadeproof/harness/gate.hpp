@@ -37,6 +37,12 @@ struct Thresholds {
   double floor_factor = 2.0;                // k
   double floor_ulp = 4.0;                   // u, in float32 ulps of the truth value
   std::optional<double> max_ratio;          // R (required with floor)
+  // A steps pair (fail_steps set) is judged in a's own output steps (model::Image::step:
+  // POV-Ray's 16-bit step of the exposure each value came from), one threshold per value: a
+  // channel fails when |a − b| > fail_steps·step(a). fail, failrelative, fail-ulp and the
+  // warn ones do not apply to it; a must deliver steps (else the pair fails, saying so).
+  std::optional<double> fail_steps;
+  std::optional<double> warn_steps;         // unset: the same as fail_steps
 };
 
 // One comparison: configuration `a` against configuration `b` (the truth unless stated).
@@ -50,7 +56,9 @@ struct PairGate {
 
 struct SceneGate {
   std::string why;
-  std::vector<PairGate> pairs;  // replaces the default pairs for this scene
+  // The pairs gating the scene: its "pairs" (replacing the default pairs), or with "amend"
+  // the default pairs with those it lists (same a and b) replaced.
+  std::vector<PairGate> pairs;
 };
 
 struct Gate {

@@ -34,7 +34,12 @@ struct RenderRecord {
   Timing timing;
   std::string preview;          // PNG, clamped and sRGB-encoded
   std::string image;            // EXR when kept (--keep-images), else empty
-  std::optional<Metrics> error; // against the truth (absent for the truth itself)
+  std::optional<Metrics> error; // against `error_against` (absent for a truth itself)
+  // The truth `error` is measured against: "truth", or for POV-Ray (a ray tracer: its
+  // silhouettes are those of the ray cast) "reference-raycast", the reference in raycast
+  // visibility at the truth's precision; empty for the truth and for reference-raycast, which
+  // are truths themselves.
+  std::string error_against = "truth";
 };
 
 enum class Verdict { pass, warn, fail, skipped };

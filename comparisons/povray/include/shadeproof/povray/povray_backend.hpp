@@ -39,7 +39,7 @@ struct Log {
   std::string version;            // "POV-Ray 3.7.0.10.unofficial"
   std::vector<TermClass> terms;   // classify(scene)
   std::string command;            // the argument vector, space-separated
-  std::string output_format;      // "png16" or "exr-half"
+  std::string output_format;      // "png16", "exr-half" or "png16-exposures (N exposures…)"
   double seconds = 0;             // wall-clock time of the povray process
   std::string stderr_text;        // everything povray wrote to stderr
   std::string directory;          // the temporary directory (removed unless keep_files)
@@ -49,8 +49,17 @@ struct Log {
 // checks that it is POV-Ray 3.7. On false, *why says what is wrong.
 bool available(const Options& options, std::string* why);
 
-// Renders the scene with POV-Ray. R, G, B: the output converted to linear float (16-bit PNG:
-// v/65535; EXR: POV-Ray's half floats). Coverage from POV-Ray's alpha (the background is
+// The scene at exposure 2^-k: every quantity of light (each light's ambient, diffuse and
+// specular colour, the global ambient, every emission, the environment's and the background's
+// colours) times 2^-k, exactly (a power of two; k < 0 brightens); materials, geometry and
+// attenuation as they
+// are. POV-Ray's image is linear in them (docs/povray.md, "Exposures").
+model::Scene at_exposure(const model::Scene& scene, int k);
+
+// Renders the scene with POV-Ray at exposures 2^0, 2^-1, …, each a 16-bit PNG, until no
+// covered value clips at 1; each value is taken from the first exposure 2^-k where it is below
+// 1 and multiplied by 2^k, and image.step holds its step 2^k/65535 (values beyond 2^30: from
+// the half-float EXR at 2^-30, the step the half's ulp). Coverage from POV-Ray's alpha (the background is
 // transmit 1): A > 0 → 1; uncovered pixels take the scene's background colour (POV-Ray
 // writes 0 there), rounded as the 16-bit output rounds. Metadata "shadeproof:coverage" is
 // "alpha", or "unknown" when some alpha lay strictly between 0 and 1 (a camera ray saw the

@@ -3,6 +3,7 @@
 
 #include <boost/align/aligned_allocator.hpp>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -39,6 +40,13 @@ struct Image {
   Channel<std::uint32_t> id;       // primitive id + 1 (scene.hpp), 0 = background
   Channel<float> depth;            // view-space depth along the view direction; +inf = none
   std::map<std::string, std::string> metadata;  // written as EXR string attributes
+  // The output step of each R, G, B value, where a backend can deliver values only on a grid
+  // (POV-Ray: the 16-bit step of the exposure the value was read from, docs/povray.md): the
+  // value is the true one rounded to the nearest multiple of its step. Empty (all three) when
+  // the values are as computed; else each holds width·height finite values ≥ 0. EXR channels
+  // step.R, step.G, step.B (FLOAT). A gate pair's fail-steps is measured in it.
+  std::array<Channel<float>, 3> step;
+  bool has_step() const { return !step[0].empty(); }
 
   Image() = default;
   Image(int w, int h) { resize(w, h); }
@@ -67,12 +75,14 @@ struct Image {
 // path whose weights compound past it); NaN and -inf have no meaning in a colour.
 std::string undefined_colour_problem(const Image& image);
 
-// OpenEXR I/O (exr.cpp). Channels: R, G, B, A (coverage), Z (depth) as FLOAT, id as UINT.
+// OpenEXR I/O (exr.cpp). Channels: R, G, B, A (coverage), Z (depth) as FLOAT, id as UINT,
+// and step.R, step.G, step.B (FLOAT) when the image has steps.
 // write_exr writes to a temporary file beside `path` and renames it, so a failed write
 // leaves nothing behind. Both throw IoError (errors.hpp) naming the file and the problem.
 void write_exr(const std::string& path, const Image& image);
 // Reads any float/half EXR: R, G, B required (Y alone is taken as grey); A, Z and id when
-// present (a missing A means every pixel covered, a missing id means 0 everywhere).
+// present (a missing A means every pixel covered, a missing id means 0 everywhere), and the
+// steps when all three step channels are there (each value finite and ≥ 0, else IoError).
 // Files declaring a size beyond image_size_problem's limits are refused before any pixel is
 // allocated.
 Image read_exr(const std::string& path, std::uint64_t max_pixels = kDefaultMaxPixels);
