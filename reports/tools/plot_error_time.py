@@ -70,9 +70,16 @@ def plot(plt, data, title, path):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.scatter([p[0] for p in drawn], [p[1] for p in drawn], color="tab:blue", zorder=3)
+    on_floor = 0
     for name, (t, e), (_, raw) in zip(names, drawn, points):
         label = name + (" (error 0)" if raw == 0 else "")
-        ax.annotate(label, (t, e), textcoords="offset points", xytext=(5, 4), fontsize=8)
+        # Labels of points on the floor line are stacked, so that truths of similar times
+        # (the truth, reference-raycast) do not print over each other.
+        lift = 4
+        if raw == 0:
+            lift += 11 * on_floor
+            on_floor += 1
+        ax.annotate(label, (t, e), textcoords="offset points", xytext=(5, lift), fontsize=8)
     front = pareto_front(drawn)
     ax.plot([drawn[i][0] for i in front], [drawn[i][1] for i in front], color="tab:red",
             linestyle="--", zorder=2, label="Pareto front")
@@ -80,7 +87,7 @@ def plot(plt, data, title, path):
                facecolors="none", edgecolors="tab:red", zorder=4)
     ax.axhline(ERROR_FLOOR, color="0.7", linewidth=0.8)
     ax.set_xlabel("run time, seconds (median)")
-    ax.set_ylabel("max abs error against the truth")
+    ax.set_ylabel("max abs error against the truth\n(of the same visibility)")
     ax.set_title(title)
     ax.legend(loc="best", fontsize=8)  # the least overlap with the points
     fig.tight_layout()
