@@ -74,8 +74,9 @@ TEST_P(JsonInputs, RefusedWithPositionNeverContent) {
 INSTANTIATE_TEST_SUITE_P(
     EveryReader, JsonInputs, ::testing::Combine(::testing::ValuesIn(kEntryPoints),
                                                 ::testing::ValuesIn(kBadJson)),
-    [](const auto& info) {
-      return std::string(std::get<0>(info.param).name) + "_" + std::get<1>(info.param).name;
+    [](const auto& param_info) {
+      return std::string(std::get<0>(param_info.param).name) + "_" +
+             std::get<1>(param_info.param).name;
     });
 
 // A duplicate key would otherwise switch a gate off silently: nlohmann keeps the last value.

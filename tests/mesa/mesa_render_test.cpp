@@ -69,7 +69,8 @@ TEST_P(MesaAgainstReference, SameCoverageIdsAndNearbyColours) {
       worst_colour = std::max(worst_colour, std::abs(a - b) / std::max(std::abs(b), 0x1p-10));
     }
     worst_depth = std::max(worst_depth,
-                           std::abs(double(gl.depth[k]) - ref.depth[k]) / ref.depth[k]);
+                           std::abs(double(gl.depth[k]) - double(ref.depth[k])) /
+                               double(ref.depth[k]));
   }
   EXPECT_GT(covered, 1000u);
   // llvmpipe's top-left rule on the reference's snapped vertices owns the same pixels.
@@ -90,8 +91,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"raster_pixel_centre_edges", Driver::llvmpipe},
                       Case{"gouraud_sphere", Driver::softpipe},
                       Case{"cook_torrance_ggx", Driver::softpipe}),
-    [](const auto& info) {
-      return std::string(info.param.scene) + "_" + to_string(info.param.driver);
+    [](const auto& param_info) {
+      return std::string(param_info.param.scene) + "_" + to_string(param_info.param.driver);
     });
 
 // softpipe resolves pixel centres exactly on an edge by another rule than the top-left rule of
