@@ -16,10 +16,13 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ShadeproofFlags)       # shadeproof::warnings, shadeproof::opt_reference, shadeproof::opt_fast
 include(ShadeproofSanitizers)  # SHADEPROOF_SANITIZE, SHADEPROOF_BUILD_FUZZERS
 include(ShadeproofDependencies)
+include(GNUInstallDirs)
 
 add_subdirectory(reference)
 add_subdirectory(fast)
 add_subdirectory(comparisons)
+
+include(ShadeproofInstall)  # cmake --install: headers, libraries, the CMake and pkg-config packages
 
 if(SHADEPROOF_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,8 @@
 add_library(shadeproof_formulas INTERFACE)
 add_library(shadeproof::formulas ALIAS shadeproof_formulas)
 target_include_directories(shadeproof_formulas INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The enums of the scene model (Attenuation, SpecularModel, Environment, ...) come from
 # shadeproof::model.
 if(TARGET shadeproof::model)

@@ -14,11 +14,13 @@ add_library(shadeproof_reference STATIC
   src/render_at_mpfr.cpp)
 add_library(shadeproof::reference ALIAS shadeproof_reference)
 target_include_directories(shadeproof_reference
-  PUBLIC include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
 target_link_libraries(shadeproof_reference
   PUBLIC shadeproof::model
-  PRIVATE shadeproof::formulas TBB::tbb shadeproof::warnings shadeproof::opt_reference)
+  PRIVATE shadeproof::formulas TBB::tbb $<BUILD_INTERFACE:shadeproof::warnings>
+          $<BUILD_INTERFACE:shadeproof::opt_reference>)
 
 if(SHADEPROOF_BUILD_BENCHMARKS)
   add_subdirectory(../bench ${CMAKE_CURRENT_BINARY_DIR}/bench)

@@ -1,0 +1,17 @@
+# A project outside shadeproof that uses its installed package (docs/library.md):
+#
+#   cmake --install build --prefix /opt/shadeproof
+#   cmake -S examples/consumer -B build-consumer -DCMAKE_PREFIX_PATH=/opt/shadeproof
+#   cmake --build build-consumer && build-consumer/consumer
+#
+# tests/install builds and runs it against a freshly installed tree.
+cmake_minimum_required(VERSION 3.25)
+project(shadeproof_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(shadeproof 0.1 CONFIG REQUIRED)
+
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE shadeproof::formulas shadeproof::reference
+                                       shadeproof::compare)
