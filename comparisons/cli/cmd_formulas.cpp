@@ -25,7 +25,18 @@ struct FormulasArgs {
   bool no_timing = false;
   bool no_plots = false;
   bool contracts = false;
+  bool list = false;
+  std::vector<std::string> variants;  // NAME=LIB.so
 };
+
+// --list: each formula's signature for a user's variant (variant_abi.h).
+int list_formulas() {
+  std::cout << "formula\tin (floats)\tout (floats)\tinputs; parameters\toutputs\tlecture\n";
+  for (const formulas_report::FormulaSignature& f : formulas_report::formula_signatures())
+    std::cout << f.name << "\t" << f.inputs << "\t" << f.outputs << "\t" << f.inputs_doc << "\t"
+              << f.outputs_doc << "\t" << f.lecture << "\n";
+  return static_cast<int>(model::kExitOk);
+}
 
 // --contracts: every stated contract of the fast path on every target, one line per
 // formula × set × mode × target; exit 1 when one does not hold.
@@ -50,8 +61,15 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }
 
 int run(const FormulasArgs& args, const CLI::App& command) {
+  if (args.list) return list_formulas();
   formulas_report::Options options = args.options;
   options.timing = !args.no_timing;
+  for (const std::string& v : args.variants) {
+    const auto eq = v.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
+      throw model::InputError("--variant", v, "expected NAME=LIB.so (a name, then the library)");
+    options.user_variants.push_back({v.substr(0, eq), v.substr(eq + 1)});
+  }
   const std::vector<std::string> known = formulas_report::formula_names();
   for (const std::string& name : options.only) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
@@ -107,6 +125,20 @@ Runner setup(CLI::App& app) {
   command->add_flag("--contracts", args->contracts,
                     "Check the fast path's stated contracts on every target instead (a table on "
                     "standard output; exit 1 when one does not hold)");
+  command
+      ->add_option("--variant", args->variants,
+                   "Your own variant: NAME=LIB.so, a shared library of C functions "
+                   "shadeproof_variant_<formula> (shadeproof/formulas_report/variant_abi.h, "
+                   "--list), measured like ours in a child process per input set; repeatable")
+      ->take_all();
+  command
+      ->add_option("--variant-timeout", args->options.user_time_limit,
+                   "Seconds one input set of your variant may take before it is killed")
+      ->capture_default_str()
+      ->check(number_in(0, 1e6, /*lo_open=*/true));
+  command->add_flag("--list", args->list,
+                    "Print every formula's name, floats in and out, and what they are (for "
+                    "--variant), and exit");
   command->add_flag("--no-plots", args->no_plots,
                     "With --out: skip the plots (reports/tools/plot_formulas.py, matplotlib)");
   return [args, command] { return run(*args, *command); };

@@ -23,8 +23,10 @@ SKIP_SETS = {"nan_inf_inputs"}
 
 
 def per_formula(rows, formula, variant):
-    sel = [r for r in rows if r["formula"] == formula and r["variant"] == variant
-           and r["input_set"] not in SKIP_SETS and r["compared"] > 0]
+    mine = [r for r in rows if r["formula"] == formula and r["variant"] == variant]
+    if any("failure" in r for r in mine):
+        return None, None  # a user's variant that crashed or hung on a set: no figure at all
+    sel = [r for r in mine if r["input_set"] not in SKIP_SETS and r["compared"] > 0]
     if not sel:
         return None, None
     bits = max(r["max_bits"] for r in sel)

@@ -53,6 +53,10 @@ nlohmann::json to_json(const Report& r) {
       "largest over the outputs";
   j["machine"] = r.machine;
   j["variants"] = r.variants;
+  j["user_variants"] = nlohmann::json::array();
+  for (const UserVariantInfo& u : r.user_variants)
+    j["user_variants"].push_back({{"name", u.name}, {"library", u.path},
+                                  {"implemented", u.implemented}, {"missing", u.missing}});
   for (const FormulaInfo& f : r.formulas)
     j["formulas"].push_back({{"name", f.name}, {"lecture", f.lecture}, {"inputs", f.inputs},
                              {"outputs", f.outputs}, {"input_sets", f.sets},
@@ -66,6 +70,7 @@ nlohmann::json to_json(const Report& r) {
                           {"mean_bits", m.mean_bits}, {"worst_input", m.worst_input},
                           {"nan_produced", m.nan_produced}, {"inf_produced", m.inf_produced}};
     if (m.conditioned) row["max_ulp_over_condition"] = m.max_conditioned_ulp;
+    if (!m.failure.empty()) row["failure"] = m.failure;
     row["ns_per_eval"] = m.ns_per_eval >= 0 ? nlohmann::json(m.ns_per_eval) : nlohmann::json();
     j["measurements"].push_back(std::move(row));
   }
@@ -135,6 +140,11 @@ std::string to_markdown(const Report& r) {
      << "![error against time per formula](formulas_error_time.png)\n\n"
      << "(`shadeproof formulas --out DIR` draws both from formulas.json with "
      << "reports/tools/plot_formulas.py; docs/formulas.md reads the results in prose.)\n\n";
+  for (const UserVariantInfo& u : r.user_variants) {
+    md << "Your variant `" << u.name << "` (" << u.path << ", measured in a child process per "
+       << "input set): implements " << (u.implemented.empty() ? "none" : join(u.implemented))
+       << "; skipped, no function: " << (u.missing.empty() ? "none" : join(u.missing)) << ".\n\n";
+  }
   md << "Formulas without a fast-path variant, and why:\n\n";
   for (const FormulaInfo& f : r.formulas)
     if (!f.fast) md << "- " << f.name << ": " << (f.no_fast_hook.empty() ? "not in this build" : f.no_fast_hook) << "\n";
@@ -165,6 +175,12 @@ std::string to_markdown(const Report& r) {
       for (const std::string& v : r.variants) {
         const Measurement* m = find(r, f.name, s, v);
         if (m == nullptr) continue;
+        if (!m->failure.empty()) {  // a user's variant that did not finish: no figures
+          md << "| " << s << " | " << v << " | failed: " << m->failure << " |";
+          for (int k = 0; k < (cond ? 10 : 9); ++k) md << " |";
+          md << "\n";
+          continue;
+        }
         md << "| " << s << " | " << v << " | " << fmt(m->max_ulp) << " | " << fmt(m->mean_ulp)
            << " | " << fmt(m->max_bits, 2) << " | " << fmt(m->mean_bits, 2) << " | ";
         if (cond) md << fmt(m->max_conditioned_ulp) << " | ";
@@ -186,7 +202,7 @@ std::string to_markdown(const Report& r) {
   for (const FormulaInfo& f : r.formulas)
     for (const std::string& v : r.variants) {
       const Measurement* m = find(r, f.name, "nan_inf_inputs", v);
-      if (m == nullptr) continue;
+      if (m == nullptr || !m->failure.empty()) continue;
       std::size_t finite = 0;
       finite = m->points - m->excluded - std::min(m->points - m->excluded, m->nan_produced + m->inf_produced);
       md << "| " << f.name << " | " << v << " | " << m->nan_produced << " | " << m->inf_produced

@@ -1,5 +1,6 @@
 // `shadeproof formulas`: the catalogue through every variant.
 #include "measure.hpp"
+#include "user_variant.hpp"
 
 #if SHADEPROOF_HAVE_FAST
 #include "shadeproof/fast/fast_renderer.hpp"
@@ -92,12 +93,24 @@ std::vector<std::string> formula_names() {
   return names;
 }
 
+std::vector<FormulaSignature> formula_signatures() {
+  std::vector<FormulaSignature> out;
+  for (const FormulaDef& d : detail::catalogue())
+    out.push_back({d.name, d.lecture, d.input_doc, d.output_doc, d.inputs, d.outputs});
+  return out;
+}
+
 Report run(const Options& options) {
   Report report;
   report.options = options;
   report.machine = machine();
   const std::vector<Variant> all = variants();
   for (const Variant& v : all) report.variants.push_back(v.name);
+  const auto users = detail::load_user_variants(options, report.variants);
+  for (const auto& u : users) {
+    report.variants.push_back(u->info.name);
+    report.user_variants.push_back(u->info);
+  }
   for (const FormulaDef& def : detail::catalogue()) {
     if (!options.only.empty() &&
         std::find(options.only.begin(), options.only.end(), def.name) == options.only.end())
@@ -130,6 +143,24 @@ Report run(const Options& options) {
           std::vector<float> scratch(got.size());
           m.ns_per_eval = detail::time_ns(pts.n, [&] { v.run(def, set, pts, scratch); });
         }
+        report.rows.push_back(std::move(m));
+      }
+      // A user's variant in a child process: a crash or a hang fails its row only.
+      for (const auto& u : users) {
+        const auto fn = u->functions.find(def.name);
+        if (fn == u->functions.end()) continue;
+        const detail::UserRun run = detail::run_user_variant(fn->second, def, set, pts,
+                                                             options.timing,
+                                                             options.user_time_limit);
+        Measurement m;
+        if (run.failure.empty()) {
+          m = detail::compare(def, set, pts, ref, run.out, {});
+          m.ns_per_eval = run.ns_per_eval;
+        } else {
+          m.formula = def.name, m.input_set = set.name, m.points = pts.n;
+          m.failure = run.failure;
+        }
+        m.variant = u->info.name;
         report.rows.push_back(std::move(m));
       }
     }

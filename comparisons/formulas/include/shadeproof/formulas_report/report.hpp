@@ -17,11 +17,20 @@
 
 namespace shadeproof::formulas_report {
 
+// A user's variant: a shared library with C-ABI functions of the documented signatures
+// (shadeproof/formulas_report/variant_abi.h, docs/formulas.md), measured like our own.
+struct UserVariant {
+  std::string name;  // its column in the report ([A-Za-z0-9_-], not one of ours)
+  std::string path;  // the shared library
+};
+
 struct Options {
   int samples = 1000;          // points per input set (a set of fixed cases repeats them)
   std::uint64_t seed = 1;      // every set draws from its own stream derived from this
   bool timing = true;          // measure ns per evaluation (the only non-deterministic column)
   std::vector<std::string> only;  // formula names to run; empty: all
+  std::vector<UserVariant> user_variants;
+  double user_time_limit = 60;  // seconds for one input set of a user's variant
 };
 
 // One formula × variant × input set.
@@ -40,6 +49,15 @@ struct Measurement {
   std::vector<std::string> worst_input;  // inputs then parameters, "%.9g" (NaN, inf kept)
   std::size_t nan_produced = 0, inf_produced = 0;  // points with a NaN / an infinite output
   double ns_per_eval = -1;                         // < 0: not timed
+  // A user's variant whose evaluation did not finish (it crashed, hung or exited): why; the
+  // figures above are then not measured.
+  std::string failure;
+};
+
+// A user's variant as loaded: the formulas its library implements and those it does not.
+struct UserVariantInfo {
+  std::string name, path;
+  std::vector<std::string> implemented, missing;
 };
 
 // The reference at 256 bits against 512 bits on one input set: the fewest bits in which they
@@ -71,15 +89,29 @@ struct Report {
   std::string machine;  // CPU model and thread count: labels the timing columns
   std::vector<FormulaInfo> formulas;
   std::vector<std::string> variants;
+  std::vector<UserVariantInfo> user_variants;
   std::vector<Measurement> rows;
   std::vector<ReferenceCheck> reference;
 };
 
-// Runs the catalogue. Single-threaded: Boost 1.74's MPFR precision is process-wide.
+// Runs the catalogue. Single-threaded: Boost 1.74's MPFR precision is process-wide. A user's
+// variant runs in a forked child per input set, so that a crash or a hang in it is a failed
+// row, not the end of the report. Throws model::InputError naming the library when one cannot
+// be loaded (missing, not a shared library, another architecture, no
+// shadeproof_variant_abi or another ABI version) or its name is not allowed.
 Report run(const Options& options);
 
 // The names of every formula of the catalogue, in report order.
 std::vector<std::string> formula_names();
+
+// Each formula's signature for a user's variant (variant_abi.h): its name, the lecture's
+// formula, how many floats go in and come out, and what they are ("N, H; n": inputs N and H,
+// then the parameter n).
+struct FormulaSignature {
+  std::string name, lecture, inputs_doc, outputs_doc;
+  int inputs = 0, outputs = 0;
+};
+std::vector<FormulaSignature> formula_signatures();
 
 nlohmann::json to_json(const Report& report);
 // reports/formulas.md: a table per formula and a short reading of the results.
