@@ -1,6 +1,7 @@
 # `cmake --install BUILD --prefix P`: the public headers, the libraries and a CMake package
 # (lib/cmake/shadeproof: shadeproofConfig.cmake, shadeproofConfigVersion.cmake and the exported
 # targets shadeproof::formulas, shadeproof::model, shadeproof::reference, shadeproof::compare,
+# shadeproof::testing (shadeproof/testing.hpp, GoogleTest assertions against the truth),
 # their Debian dependencies found again by find_dependency), and lib/pkgconfig/shadeproof.pc
 # for builds without CMake. examples/consumer is a project that uses it (docs/library.md).
 include(GNUInstallDirs)
@@ -12,6 +13,12 @@ set_target_properties(shadeproof_formulas PROPERTIES EXPORT_NAME formulas)
 set_target_properties(shadeproof_model PROPERTIES EXPORT_NAME model)
 set_target_properties(shadeproof_reference PROPERTIES EXPORT_NAME reference)
 set_target_properties(shadeproof_compare PROPERTIES EXPORT_NAME compare)
+if(TARGET shadeproof_testing)  # built where GoogleTest is found
+  list(APPEND shadeproof_installed_libraries shadeproof_testing)
+  set_target_properties(shadeproof_testing PROPERTIES EXPORT_NAME testing)
+  install(FILES ${PROJECT_SOURCE_DIR}/comparisons/formulas/include/shadeproof/testing.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shadeproof)
+endif()
 
 install(TARGETS ${shadeproof_installed_libraries}
   EXPORT shadeproofTargets

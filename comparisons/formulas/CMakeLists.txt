@@ -20,3 +20,27 @@ endif()
 target_compile_definitions(shadeproof_formulas_report PRIVATE
   SHADEPROOF_PYTHON3="${Python3_EXECUTABLE}"
   SHADEPROOF_TOOLS_DIR="${PROJECT_SOURCE_DIR}/reports/tools")
+
+# shadeproof::testing (installed; docs/library.md): shadeproof/testing.hpp, GoogleTest
+# assertions of a user's float formula against the truth, on this catalogue compiled without
+# the fast path (its formulas, input sets and 256-bit reference). Its catalogue has the same
+# symbols as shadeproof::formulas_report's: no binary may link both (tests/testing is a binary
+# of its own).
+if(TARGET GTest::gtest)
+  file(GLOB shadeproof_testing_catalogue CONFIGURE_DEPENDS src/catalogue*.cpp)
+  add_library(shadeproof_testing STATIC src/testing.cpp src/measure.cpp src/contracts.cpp
+                                        ${shadeproof_testing_catalogue})
+  add_library(shadeproof::testing ALIAS shadeproof_testing)
+  # The fast path's hook names (an enum) label the catalogue's fast forms; nothing of the fast
+  # path is called or linked. The helpers only those forms use are then unused.
+  target_include_directories(shadeproof_testing
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/reference/render/src ${PROJECT_SOURCE_DIR}/fast/include)
+  target_compile_definitions(shadeproof_testing PRIVATE SHADEPROOF_CATALOGUE_HOOK_NAMES=1)
+  target_compile_options(shadeproof_testing PRIVATE -Wno-unused-function)
+  target_link_libraries(shadeproof_testing
+    PUBLIC GTest::gtest
+    PRIVATE shadeproof::formulas shadeproof::model nlohmann_json::nlohmann_json
+            $<BUILD_INTERFACE:shadeproof::warnings> $<BUILD_INTERFACE:shadeproof::opt_reference>)
+endif()

@@ -15,3 +15,10 @@ find_package(shadeproof 0.1 CONFIG REQUIRED)
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE shadeproof::formulas shadeproof::reference
                                        shadeproof::compare)
+
+# Your formulas in your own GoogleTest: shadeproof::testing (needs GoogleTest).
+find_package(GTest CONFIG)
+if(TARGET GTest::gtest_main AND TARGET shadeproof::testing)
+  add_executable(consumer_tests consumer_tests.cpp)
+  target_link_libraries(consumer_tests PRIVATE shadeproof::testing GTest::gtest_main)
+endif()

@@ -20,7 +20,8 @@ foreach(file lib/cmake/shadeproof/shadeproofConfig.cmake
              include/shadeproof/formulas/formulas.hpp include/shadeproof/model/scene.hpp
              include/shadeproof/render/reference_renderer.hpp
              include/shadeproof/compare/comparison.hpp lib/libshadeproof_model.a
-             lib/libshadeproof_reference.a lib/libshadeproof_compare.a)
+             lib/libshadeproof_reference.a lib/libshadeproof_compare.a
+             lib/libshadeproof_testing.a include/shadeproof/testing.hpp)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "the install has no ${file}")
   endif()
@@ -47,6 +48,19 @@ foreach(expected "blinn_specular: naive float" "ulp apart"
     message(FATAL_ERROR "the consumer's output lacks '${expected}':\n${step_output}")
   endif()
 endforeach()
+
+# The consumer's GoogleTest on shadeproof::testing: it passes, and prints what the naive
+# implementations get.
+step("running the consumer's tests" "${WORK_DIR}/build/consumer_tests")
+foreach(expected "[  PASSED  ] 2 tests" "blinn_specular: naive_blinn is"
+                 "ulp from the truth" "bits of error"
+                 "attenuation_polynomial: naive_attenuation over the stiff cases")
+  string(FIND "${step_output}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the consumer's tests' output lacks '${expected}':\n${step_output}")
+  endif()
+endforeach()
+message(STATUS "${step_output}")
 
 # pkg-config: the file is found under the prefix and names our libraries and headers.
 find_program(PKG_CONFIG pkg-config REQUIRED)

@@ -11,7 +11,10 @@
 #include <cmath>
 #include <limits>
 
-#if SHADEPROOF_HAVE_FAST
+// The hooks' names (hooks::Formula) label the catalogue's fast forms; shadeproof::testing
+// compiles the catalogue with the names alone (SHADEPROOF_CATALOGUE_HOOK_NAMES), never
+// calling the fast path.
+#if SHADEPROOF_HAVE_FAST || SHADEPROOF_CATALOGUE_HOOK_NAMES
 #include "shadeproof/fast/test_hooks.hpp"
 #endif
 

@@ -23,6 +23,9 @@ struct Reference {
 };
 
 Points generate(const FormulaDef& def, const InputSet& set, const Options& options);
+// The formula at `bits` bits on the float inputs x and the set's parameters (MPFR).
+void evaluate_at(const FormulaDef& def, const InputSet& set, const float* x, int bits,
+                 std::vector<mpfr_float>& out);
 Reference reference(const FormulaDef& def, const InputSet& set, const Points& pts);
 // `got` n × outputs floats of one variant; excluded[i] != 0: point i is not compared.
 Measurement compare(const FormulaDef& def, const InputSet& set, const Points& pts,
