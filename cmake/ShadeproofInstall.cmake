@@ -29,6 +29,10 @@ foreach(headers reference/formulas reference/model reference/render comparisons/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 
+# The C ABI of `shadeproof formulas --variant` (a user's variant library includes it).
+install(FILES ${PROJECT_SOURCE_DIR}/comparisons/formulas/include/shadeproof/formulas_report/variant_abi.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shadeproof/formulas_report)
+
 set(shadeproof_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/shadeproof)
 install(EXPORT shadeproofTargets NAMESPACE shadeproof:: DESTINATION ${shadeproof_cmake_dir})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/shadeproofConfig.cmake.in

@@ -22,3 +22,8 @@ if(TARGET GTest::gtest_main AND TARGET shadeproof::testing)
   add_executable(consumer_tests consumer_tests.cpp)
   target_link_libraries(consumer_tests PRIVATE shadeproof::testing GTest::gtest_main)
 endif()
+
+# Your formulas in shadeproof's accuracy report: a variant library for
+# `shadeproof formulas --variant NAME=libconsumer_variant.so`.
+add_library(consumer_variant MODULE consumer_variant.cpp)
+target_link_libraries(consumer_variant PRIVATE shadeproof::formulas)  # for its include path

@@ -21,7 +21,8 @@ foreach(file lib/cmake/shadeproof/shadeproofConfig.cmake
              include/shadeproof/render/reference_renderer.hpp
              include/shadeproof/compare/comparison.hpp lib/libshadeproof_model.a
              lib/libshadeproof_reference.a lib/libshadeproof_compare.a
-             lib/libshadeproof_testing.a include/shadeproof/testing.hpp)
+             lib/libshadeproof_testing.a include/shadeproof/testing.hpp
+             include/shadeproof/formulas_report/variant_abi.h)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "the install has no ${file}")
   endif()
@@ -61,6 +62,38 @@ foreach(expected "[  PASSED  ] 2 tests" "blinn_specular: naive_blinn is"
   endif()
 endforeach()
 message(STATUS "${step_output}")
+
+# The consumer's variant library in the accuracy report: its column, its figures.
+set(report "${WORK_DIR}/formulas.json")
+step("shadeproof formulas --variant" "${CLI}" formulas --only blinn_specular --samples 50
+     --no-timing --variant "consumer=${WORK_DIR}/build/libconsumer_variant.so" --json "${report}")
+file(READ "${report}" json)
+string(JSON user_name GET "${json}" user_variants 0 name)
+string(JSON implemented GET "${json}" user_variants 0 implemented 0)
+if(NOT user_name STREQUAL "consumer" OR NOT implemented STREQUAL "blinn_specular")
+  message(FATAL_ERROR "the report does not name the consumer's variant: ${user_name} ${implemented}")
+endif()
+string(JSON rows LENGTH "${json}" measurements)
+set(consumer_rows 0)
+math(EXPR last "${rows} - 1")
+foreach(i RANGE ${last})
+  string(JSON variant GET "${json}" measurements ${i} variant)
+  if(variant STREQUAL "consumer")
+    math(EXPR consumer_rows "${consumer_rows} + 1")
+    string(JSON compared GET "${json}" measurements ${i} compared)
+    if(compared EQUAL 0)
+      string(JSON set GET "${json}" measurements ${i} input_set)
+      string(FIND "${set}" "nan_inf" nan_set)
+      if(nan_set EQUAL -1)
+        message(FATAL_ERROR "the consumer's variant compared no point on ${set}")
+      endif()
+    endif()
+  endif()
+endforeach()
+if(consumer_rows EQUAL 0)
+  message(FATAL_ERROR "the report has no row of the consumer's variant")
+endif()
+message(STATUS "formulas --variant: ${consumer_rows} rows of the consumer's variant")
 
 # pkg-config: the file is found under the prefix and names our libraries and headers.
 find_program(PKG_CONFIG pkg-config REQUIRED)
