@@ -75,6 +75,27 @@ TEST_F(CliCompare, FailureExitsOneAndWarningZero) {
   EXPECT_EQ(ulp_fail.exit_code, 1) << ulp_fail.output;
 }
 
+// --fail-steps: measured in B's own steps (its step channels): b's one error, 0.5f + 1e-5f − 0.5
+// = 1.00136e-5 as floats, is 0.656
+// of a step of 1/65535 (fails at 0.5 steps, passes at 1); an image under test without steps
+// is refused, exit 2 naming it.
+TEST_F(CliCompare, FailStepsJudgesInTheImageUnderTestsOwnSteps) {
+  model::Image stepped = test::flat_image(8, 6, 0.5f, 0.25f, 0.125f, 1);
+  stepped.r[stepped.index(3, 2)] = 0.5f + 1e-5f;
+  for (auto& step : stepped.step) step.assign(stepped.pixel_count(), 1.0f / 65535.0f);
+  const std::string with_steps = (dir / "stepped.exr").string();
+  model::write_exr(with_steps, stepped);
+  const CliRun fails = shadeproof_compare(a + " " + with_steps + " --fail 0 --fail-steps 0.5");
+  EXPECT_EQ(fails.exit_code, 1) << fails.output;
+  EXPECT_NE(fails.output.find("Max error in B's steps = 0.656"), std::string::npos) << fails.output;
+  const CliRun passes = shadeproof_compare(a + " " + with_steps + " --fail 0 --warn 0 --fail-steps 1");
+  EXPECT_EQ(passes.exit_code, 0) << passes.output;
+  const CliRun refused = shadeproof_compare(a + " " + b + " --fail-steps 1");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(b), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("has no step channels"), std::string::npos) << refused.output;
+}
+
 TEST_F(CliCompare, CoverageDifferenceFailsUnlessIgnored) {
   const CliRun run = shadeproof_compare(a + " " + missing_coverage + " --fail 1 --warn 1");
   EXPECT_EQ(run.exit_code, 1) << run.output;
