@@ -10,7 +10,7 @@ namespace {
 
 constexpr int kMaxListed = 30;  // failing pairs listed; the rest are counted
 
-std::string metric(const Metrics& m, const char* key) {
+std::string metric(const Metrics& m, const std::string& key) {
   const auto it = m.find(key);
   return it == m.end() ? "–" : format_short(it->second);
 }
@@ -50,67 +50,79 @@ std::string pairs_table(const Summary& s) {
   return out.str() + "\n";
 }
 
-// Floor-ratio pairs: per kind of pair, the worst ratio over the scenes, where it is and how
-// many pixels passed max-ratio (summed), so the margin of the gate is visible.
-std::string ratio_table(const Summary& s) {
-  struct Worst { double ratio = -1; std::string scene; const PairRecord* pair = nullptr; double over = 0; };
+// A table of the pairs judged by one per-pixel figure (floor ratio, steps): per kind of pair,
+// the worst figure over the scenes, where it is (metrics <prefix>x, _y, _channel and, with
+// `values`, the two values <prefix>a and <prefix>b) and the pixels over its limit, summed
+// over the scenes, so that the margin of the gate is visible.
+struct WorstTable {
+  const char* kind_header;     // "floor-ratio pair"
+  const char* worst_header;    // "worst ratio"
+  const char* limit_header;    // "max-ratio"
+  const char* worst_metric;    // "ratio_max"
+  const char* prefix;          // "ratio_"
+  const char* over_metric;     // pixels over the limit in one pair
+  bool values;                 // also the two values at the worst pixel
+  std::string (*kind)(const PairRecord&);  // "" when the pair is not of this table
+  double (*limit)(const Thresholds&);
+};
+
+std::string worst_table(const Summary& s, const WorstTable& t) {
+  struct Worst { double value = -1; std::string scene; const PairRecord* pair = nullptr; double over = 0; };
   std::map<std::string, Worst> worst;
   for (const SceneRecord& scene : s.scenes) {
     for (const PairRecord& p : scene.pairs) {
-      const auto it = p.metrics.find("ratio_max");
-      if (p.thresholds.floor.empty() || it == p.metrics.end()) continue;
-      Worst& w = worst[p.a + " vs " + p.b + " (floor " + p.thresholds.floor + ")"];
-      w.over += p.metrics.count("ratio_over_pixels") ? p.metrics.at("ratio_over_pixels") : 0;
-      if (!(it->second <= w.ratio)) w = {it->second, scene.name, &p, w.over};
+      const auto it = p.metrics.find(t.worst_metric);
+      const std::string kind = t.kind(p);
+      if (kind.empty() || it == p.metrics.end()) continue;
+      Worst& w = worst[kind];
+      w.over += p.metrics.count(t.over_metric) ? p.metrics.at(t.over_metric) : 0;
+      if (!(it->second <= w.value)) w = {it->second, scene.name, &p, w.over};
     }
   }
   if (worst.empty()) return {};
+  const std::string prefix = t.prefix;
   std::ostringstream out;
-  out << "| floor-ratio pair | worst ratio | max-ratio | scene | pixel | channel | pixels over, all scenes |\n"
-      << "|---|---|---|---|---|---|---|\n";
+  out << "| " << t.kind_header << " | " << t.worst_header << " | " << t.limit_header
+      << " | scene | pixel | channel | " << (t.values ? "a | b | " : "")
+      << "pixels over, all scenes |\n|---|---|---|---|---|---|" << (t.values ? "---|---|" : "")
+      << "---|\n";
   for (const auto& [name, w] : worst) {
     const Metrics& m = w.pair->metrics;
-    const int channel = static_cast<int>(m.count("ratio_channel") ? m.at("ratio_channel") : -1);
-    out << "| " << cell(name) << " | " << metric(m, "ratio_max") << " | "
-        << format_short(w.pair->thresholds.max_ratio.value_or(0)) << " | " << cell(w.scene)
-        << " | (" << metric(m, "ratio_x") << ", " << metric(m, "ratio_y") << ") | "
+    const int channel =
+        static_cast<int>(m.count(prefix + "channel") ? m.at(prefix + "channel") : -1);
+    out << "| " << cell(name) << " | " << metric(m, t.worst_metric) << " | "
+        << format_short(t.limit(w.pair->thresholds)) << " | " << cell(w.scene) << " | ("
+        << metric(m, prefix + "x") << ", " << metric(m, prefix + "y") << ") | "
         << (channel >= 0 && channel < 3 ? std::string(1, "RGB"[channel]) : std::string("–"))
-        << " | " << format_short(w.over) << " |\n";
+        << " | ";
+    if (t.values) out << metric(m, prefix + "a") << " | " << metric(m, prefix + "b") << " | ";
+    out << format_short(w.over) << " |\n";
   }
   return out.str() + "\n";
 }
 
-// Steps pairs: per kind of pair, the worst error in a's own output steps over the scenes and
-// where it is, against fail-steps.
+// Floor-ratio pairs: the worst ratio against max-ratio.
+std::string ratio_table(const Summary& s) {
+  return worst_table(
+      s, {"floor-ratio pair", "worst ratio", "max-ratio", "ratio_max", "ratio_", "ratio_over_pixels",
+          false,
+          [](const PairRecord& p) {
+            return p.thresholds.floor.empty()
+                       ? std::string()
+                       : p.a + " vs " + p.b + " (floor " + p.thresholds.floor + ")";
+          },
+          [](const Thresholds& t) { return t.max_ratio.value_or(0); }});
+}
+
+// Steps pairs: the worst error in a's own output steps against fail-steps.
 std::string steps_table(const Summary& s) {
-  struct Worst { double steps = -1; std::string scene; const PairRecord* pair = nullptr; double failing = 0; };
-  std::map<std::string, Worst> worst;
-  for (const SceneRecord& scene : s.scenes) {
-    for (const PairRecord& p : scene.pairs) {
-      const auto it = p.metrics.find("max_steps");
-      if (!p.thresholds.fail_steps || it == p.metrics.end()) continue;
-      Worst& w = worst[p.a + " vs " + p.b];
-      w.failing += p.metrics.count("fail_pixels") ? p.metrics.at("fail_pixels") : 0;
-      if (!(it->second <= w.steps)) w = {it->second, scene.name, &p, w.failing};
-    }
-  }
-  if (worst.empty()) return {};
-  std::ostringstream out;
-  out << "| steps pair | worst |a − b| in a's steps | fail-steps | scene | pixel | channel | a | b "
-         "| pixels over, all scenes |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& [name, w] : worst) {
-    const Metrics& m = w.pair->metrics;
-    const int channel =
-        static_cast<int>(m.count("max_steps_channel") ? m.at("max_steps_channel") : -1);
-    out << "| " << cell(name) << " | " << metric(m, "max_steps") << " | "
-        << format_short(w.pair->thresholds.fail_steps.value_or(0)) << " | " << cell(w.scene)
-        << " | (" << metric(m, "max_steps_x") << ", " << metric(m, "max_steps_y") << ") | "
-        << (channel >= 0 && channel < 3 ? std::string(1, "RGB"[channel]) : std::string("–"))
-        << " | " << metric(m, "max_steps_a") << " | " << metric(m, "max_steps_b") << " | "
-        << format_short(w.failing) << " |\n";
-  }
-  return out.str() + "\n";
+  return worst_table(
+      s, {"steps pair", "worst error in a's steps", "fail-steps", "max_steps", "max_steps_",
+          "fail_pixels", true,
+          [](const PairRecord& p) {
+            return p.thresholds.fail_steps ? p.a + " vs " + p.b : std::string();
+          },
+          [](const Thresholds& t) { return t.fail_steps.value_or(0); }});
 }
 
 // Rows of configuration, status, time and error against the truth for one scene's renders.
