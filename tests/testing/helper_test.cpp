@@ -76,6 +76,8 @@ TEST(TestingHelper, WrongArityAndUnknownFormulasFailSayingSo) {
                           "the function takes 5 floats, the point has 7");
   EXPECT_NONFATAL_FAILURE(EXPECT_FORMULA_ULP(blinn_speculer, careful_blinn, {kN, kH, 1.0f}, 1),
                           "no formula 'blinn_speculer'");
+  EXPECT_NONFATAL_FAILURE(EXPECT_FORMULA_ULP(blinn_speculer, abi_blinn, {kN, kH, 1.0f}, 1),
+                          "no formula 'blinn_speculer'");
 }
 
 TEST(TestingHelper, StiffInputsAreTheReportsNamedCases) {

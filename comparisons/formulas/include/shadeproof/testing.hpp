@@ -151,8 +151,9 @@ std::vector<float> call_with(Fn& fn, const std::vector<float>& x, std::tuple<A..
 template <class Fn>
 FlatFunction flat(Fn fn, const std::string& formula) {
   if constexpr (std::is_invocable_v<Fn&, const float*, const float*, float*>) {
-    const FormulaShape shape = formula_shape(formula);
-    return [fn, shape](const std::vector<float>& x) mutable {
+    // The shape is looked up at the call, where an unknown formula is a failure that says so.
+    return [fn, formula](const std::vector<float>& x) mutable {
+      const FormulaShape shape = formula_shape(formula);
       std::vector<float> out(static_cast<std::size_t>(shape.outputs), 0.0f);
       fn(x.data(), x.data() + shape.inputs, out.data());
       return out;
